@@ -1,0 +1,30 @@
+# Seed 000 table 8 (tare): chi 3.5e6: 65/59/37/32/24 m/s, chi 0.75e6: 58/49/35/31/24 m/s at mu_B 0.4/0.3/0.1/0.05/0; eigenvalue (linear) 25 m/s.
+# The critical speed of the Y25 tare wagon against the side-bearer ("anti-yaw damper") friction
+# coefficient mu_B and the slope chi of the continuous friction law (seed 000 eq. 1), on railsim's
+# seed-000 set-up (configs/scenarios/stability_seed000_tare.yaml: conical contact gamma 0.2, no
+# side-bearer play, free pivot, impulse of fig. 11).  Each run is one critical-speed search (sweep
+# 15-80 m/s every 5 m/s, bisection to 0.5 m/s; about 20 s of CPU); docs/stability_seed000.md.
+#   railsim doe design studies/stability_seed000_friction_tare.yaml
+#   railsim doe run studies/stability_seed000_friction_tare.yaml --jobs 1
+name: stability_seed000_friction_tare
+description: >-
+  Seed 000 table 8: critical speed of the Y25 tare wagon against the side-bearer friction
+  coefficient (0 / 0.05 / 0.1 / 0.3 / 0.4) and the continuous law's slope chi (3.5e6 / 0.75e6 N s/m).
+scenario: stability_seed000_tare    # configs/scenarios/stability_seed000_tare.yaml
+design:
+  type: grid
+  order: yates                         # first factor fastest
+factors:
+  - key: mu_B
+    label: "friction coefficient, side bearers"
+    set: [vehicle.secondary.side_bearer_friction_coefficient]
+    kind: dimensionless
+    levels: [0, 0.05, 0.1, 0.3, 0.4]   # seed 000 tables 7-8
+  - key: chi
+    label: "slope chi of the side bearers' continuous friction law"
+    set: [vehicle.secondary.side_bearer_friction.chi]
+    kind: damping
+    levels: ["3.5e6 N*s/m", "0.75e6 N*s/m"]   # seed 000 tables 7-8
+responses: [critical_speed]
+run:
+  jobs: 1
