@@ -15,6 +15,12 @@ the scenario's criterion and with the large-amplitude (4 mm peak-to-peak) one, t
 stability map on straight track and 2000 / 6000 m curves (seed 003 fig. 4), and the Y25 tare
 wagon with friction dampers: side-bearer friction 0.1 / 0.3 / 0.5 and lateral impulse 5 … 100 kN
 (seed 000 tables 7-8, fig. 11).
+
+``--seed003 PART`` (PART: refresh | sensitivity | curves | maps | all) runs the seed 003 Eaos
+comparison of docs/stability_seed003.md with three named readings of "unstable" sharing one set
+of simulations per case (``railsim_cli.stability.search.critical_speeds``,
+``railsim_cli.stability.criterion.READINGS``); every part writes ``results/s003/<part>.json``;
+``maps`` only redraws the three figures from the stored records (no simulation).
 """
 
 from __future__ import annotations
@@ -155,12 +161,145 @@ def _y25(case) -> None:
 
 
 
+# --- seed 003 (docs/stability_seed003.md) -----------------------------------------------------------
+
+S003 = REPO / "results" / "s003"
+K_ZY = {"nominal": "5560 kN/m", "90 %": "5000 kN/m", "80 %": "4450 kN/m"}
+
+
+def _multi(name: str, overrides: list[str] | None = None, rigid: bool = False, **settings) -> dict:
+    """One shared-simulation search of a shipped scenario under the three named readings."""
+    from railsim_cli.sim.scenario import load_scenario
+    from railsim_cli.stability import parse_settings
+    from railsim_cli.stability.criterion import READINGS
+    from railsim_cli.stability.search import critical_speeds
+
+    scen = load_scenario(SCEN / f"{name}.yaml", overrides or [])
+    st = parse_settings(scen.get("stability"), **settings)
+    if rigid:
+        st["rigid_track"] = True
+    c0 = time.process_time()
+    res = critical_speeds(scen, st, READINGS)
+    res["cpu_time"] = time.process_time() - c0
+    res["settings"] = {k: v for k, v in st.items()}
+    res["overrides"] = list(overrides or [])
+    return res
+
+
+def _line(key: str, res: dict) -> str:
+    parts = []
+    for name, r in res["readings"].items():
+        v = r["critical_speed"]
+        tag = {"found": "", "above_cap": ">=", "below_min": "<="}[r["bound"]]
+        parts.append(f"{name} {tag}{v:.2f}")
+    return (f"  {key}: " + ", ".join(parts) + f"  [{res['simulations']} simulations, CPU {res['cpu_time']:.0f} s, "
+            f"wall {res['wall_time']:.0f} s]")
+
+
+def _save(part: str, data: dict) -> None:
+    from railsim_cli.sim.simulation import _jsonable
+
+    S003.mkdir(parents=True, exist_ok=True)
+    old = {}
+    path = S003 / f"{part}.json"
+    if path.exists():
+        old = json.loads(path.read_text())
+    old.update(_jsonable(data))
+    path.write_text(json.dumps(old, indent=1, default=float))
+
+
+def seed003(part: str, only: list[str] | None = None) -> None:
+    """The seed 003 runs: refresh (straight, 4 cases), sensitivity (empty), curves (table 2), maps."""
+    def want(key):
+        return not only or any(o in key for o in only)
+
+    if part in ("refresh", "all"):
+        print("seed 003 refresh: straight track, 10-100 m/s every 5 m/s, bisection to 0.25 m/s", flush=True)
+        cases = {"empty": ("stability_eaos_empty_straight", [])}
+        for lab, k in K_ZY.items():
+            cases[f"loaded k_zy {lab}"] = ("stability_eaos_loaded_straight", [f"vehicle.primary.lateral_stiffness={k}"])
+        for key, (name, ov) in cases.items():
+            if want(key):
+                res = _multi(name, ov)
+                print(_line(key, res), flush=True)
+                _save("refresh", {key: res})
+    if part in ("sensitivity", "all"):
+        print("seed 003 sensitivity (empty, straight): 10-70 m/s every 5 m/s, bisection to 0.5 m/s", flush=True)
+        base = "stability_eaos_empty_straight"
+        cases = {
+            "baseline": ([], False, {}),
+            "creep fastsim": (["contact.creep_model=fastsim"], False, {}),
+            "rigid track": ([], True, {}),
+            "b 0.8 m": (["vehicle.geometry.primary_lateral_semi_spacing=0.8 m"], False, {}),
+            "irregularity 3 mm": ([], False, {"irregularity_amplitude": 3e-3}),
+            "irregularity 9 mm": ([], False, {"irregularity_amplitude": 9e-3}),
+            "mu 0.3": (["track.wheel_rail_friction=0.3"], False, {}),
+        }
+        for key, (ov, rigid, extra) in cases.items():
+            if want(key):
+                res = _multi(base, ov, rigid=rigid, speed_max=70.0, tolerance=0.5, **extra)
+                print(_line(key, res), flush=True)
+                _save("sensitivity", {key: res})
+    if part in ("curves", "all"):
+        print("seed 003 table 2 curves: 10-80 m/s every 5 m/s, bisection to 1 m/s", flush=True)
+        for load in ("empty", "loaded"):
+            for radius in (1200.0, 2000.0, 3000.0, 4000.0, 6000.0):
+                key = f"{load} R {radius:.0f}"
+                if want(key):
+                    res = _multi(f"stability_eaos_{load}_straight", [], radius=radius, speed_max=80.0, tolerance=1.0)
+                    print(_line(key, res), flush=True)
+                    _save("curves", {key: res})
+    if part in ("maps", "all"):
+        seed003_maps()
+
+
+def seed003_maps() -> None:
+    """Redraw docs/figures/stability_eaos_{empty,loaded}_map.png and _loaded_kzy.png from results/s003."""
+    from railsim_cli.stability.stability_map import plot_map
+
+    refresh = json.loads((S003 / "refresh.json").read_text())
+    curves = json.loads((S003 / "curves.json").read_text()) if (S003 / "curves.json").exists() else {}
+
+    def rows(res, label):
+        return [dict(r, label=label, radius=None) for r in res["runs"]]
+
+    def crit(res, reading="flange_hunting"):
+        r = res["readings"][reading]
+        return r["critical_speed"] if r["bound"] == "found" else None
+
+    for load, key in (("empty", "empty"), ("loaded", "loaded k_zy nominal")):
+        rr, cr = rows(refresh[key], "straight"), {"straight": crit(refresh[key])}
+        for radius in (1200, 2000, 3000, 4000, 6000):
+            ck = f"{load} R {radius}"
+            if ck in curves:
+                rr += rows(curves[ck], f"R = {radius} m")
+                cr[f"R = {radius} m"] = crit(curves[ck])
+        plot_map(rr, FIG / f"stability_eaos_{load}_map.png", critical=cr,
+                 title=f"Eaos {load} (seed 003 parameters), S1002/60E1 1:40, flexible track, 6 mm irregularity; "
+                       f"dashed: critical speed, 4 mm reading")
+    rr, cr = [], {}
+    for lab, k in K_ZY.items():
+        key = f"loaded k_zy {lab}"
+        label = f"k_zy {k} ({lab})"
+        rr += rows(refresh[key], label)
+        cr[label] = crit(refresh[key])
+    plot_map(rr, FIG / "stability_eaos_loaded_kzy.png", critical=cr,
+             title="Eaos loaded, straight track: lateral primary stiffness (dashed: 4 mm reading)")
+    print(f"maps written to {FIG}")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--validation", action="store_true", help="also run the seed comparisons (long)")
     ap.add_argument("--part", choices=["all", "eaos", "y25"], default="all", help="which comparisons")
     ap.add_argument("--no-bench", action="store_true", help="skip the timed search")
+    ap.add_argument("--seed003", choices=["refresh", "sensitivity", "curves", "maps", "all"],
+                    help="seed 003 Eaos runs of docs/stability_seed003.md (implies --no-bench)")
+    ap.add_argument("--only", action="append", help="with --seed003: only cases whose name contains this")
     args = ap.parse_args(argv)
+    if args.seed003:
+        seed003(args.seed003, args.only)
+        return 0
     out = {} if args.no_bench else {"bench": bench()}
     if args.validation:
         out["validation"] = validation(args.part)

@@ -21,6 +21,50 @@ import numpy as np
 
 STABLE_STATES = ("decaying",)
 
+#: Named readings of "unstable": the ``amplitude_tolerance`` [m] of peak-to-peak of y_ws1 in the
+#: last window below which a sustained oscillation still counts as stationary.  The seeds leave
+#: the threshold open (seed 003 §3 calls every periodic solution a limit cycle; §4, on its 6000 m
+#: curve, sets v_n "arbitrarily" where the small self-excited cycle reaches "approximately
+#: 0.001 m" peak-to-peak), so a result must say which reading it uses.
+READINGS: dict[str, float] = {
+    # any sustained oscillation clearly above the numerical noise of a decaying run
+    # (decaying runs end at < 0.05 mm, tests/test_stability_sim.py): the shipped default
+    "any_cycle": 0.5e-3,
+    # seed 003 §4 (R 6000 m, nominal k_zy): "The critical velocity v_n = 45 m/s was assumed
+    # arbitrarily. Peak-to-peak values reach approximately 0.001 m at this velocity."
+    "seed003_onset": 1.0e-3,
+    # large-amplitude (flange-reaching) hunting: above the 0.5-3 mm small-amplitude cycle of
+    # S1002/60E1 1:40 and well below flange-to-flange hunting (12-16 mm peak-to-peak); the
+    # flangeway clearance is about ±5 mm (docs/stability_seed003.md)
+    "flange_hunting": 4.0e-3,
+}
+
+
+def reading_tolerance(reading: str | float) -> float:
+    """``amplitude_tolerance`` [m] of a named reading (:data:`READINGS`) or a number [m] as is."""
+    if isinstance(reading, str):
+        if reading not in READINGS:
+            from railsim_cli.errors import InputError, unknown_key_message
+
+            raise InputError(unknown_key_message(reading, READINGS, "stability reading"))
+        return READINGS[reading]
+    return float(reading)
+
+
+def reclassify(record: dict, amplitude_tolerance: float, decay_ratio: float = 0.8) -> dict:
+    """The classification of an already simulated run under another amplitude tolerance [m].
+
+    ``record`` holds ``status``, ``ptp_end`` and ``ratio`` as :func:`classify` returned them;
+    the rule is the same as in :func:`classify` (so one simulation serves several readings).
+    """
+    out = dict(record)
+    if record.get("status", "completed") != "completed" or record.get("state") == "unstable":
+        out.update(state="unstable", stable=False)
+        return out
+    decaying = record["ptp_end"] < amplitude_tolerance or record["ratio"] < decay_ratio
+    out.update(state="decaying" if decaying else "limit_cycle", stable=bool(decaying))
+    return out
+
 
 def end_windows(signal: np.ndarray, rate_hz: float, window_s: float) -> tuple[np.ndarray, np.ndarray]:
     """The last two windows of ``window_s`` seconds of ``signal`` (previous, last)."""

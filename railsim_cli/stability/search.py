@@ -88,3 +88,45 @@ def critical_speed(scenario: dict, settings: dict, *, work_dir: Path | None = No
     result["simulations"] = len(sweep) + len(result["bisection"])
     result["wall_time"] = time.perf_counter() - t0
     return result
+
+
+def critical_speeds(scenario: dict, settings: dict, readings: dict[str, float], *, work_dir: Path | None = None,
+                    runner: Callable[..., dict] | None = None, progress: Callable[[dict], None] | None = None
+                    ) -> dict[str, Any]:
+    """:func:`critical_speed` for several readings of "unstable" at once, sharing the simulations.
+
+    ``readings`` maps a name to an ``amplitude_tolerance`` [m] (e.g.
+    :data:`railsim_cli.stability.criterion.READINGS`).  Every speed is simulated once; each
+    reading reclassifies the stored end-of-run values (:func:`~railsim_cli.stability.criterion.reclassify`,
+    the same rule as the single search), so the sweep is shared and only the bisections differ.
+    Returns ``readings`` (name -> the result of :func:`critical_speed` under that reading),
+    ``runs`` (every distinct simulation, by speed), ``simulations`` (distinct runs) and
+    ``wall_time`` [s].
+    """
+    import time
+
+    from railsim_cli.stability.criterion import reclassify
+
+    run = runner or (lambda sc, st, v, **kw: run_transient(sc, st, v, keep_signal=False, **kw))
+    cache: dict[float, dict] = {}
+    t0 = time.perf_counter()
+
+    def cached(sc, st, v, **kw):
+        key = round(float(v), 9)
+        if key not in cache:
+            cache[key] = _record(run(sc, st, v, **kw))
+            if progress:
+                progress(cache[key])
+        return reclassify(cache[key], st["amplitude_tolerance"], st["decay_ratio"])
+
+    out: dict[str, Any] = {"readings": {}}
+    for name, tol in readings.items():
+        st = dict(settings, amplitude_tolerance=float(tol))
+        res = critical_speed(scenario, st, work_dir=work_dir, runner=cached)
+        res["amplitude_tolerance"] = float(tol)
+        res.pop("wall_time", None)
+        out["readings"][name] = res
+    out["runs"] = [cache[k] for k in sorted(cache)]
+    out["simulations"] = len(cache)
+    out["wall_time"] = time.perf_counter() - t0
+    return out

@@ -154,7 +154,9 @@ def run_transient(scenario: dict, settings: dict, speed: float, *, work_dir: Pat
         return {"speed": speed, "status": "failed", "state": "unstable", "stable": False,
                 "reason": "static equilibrium not found", "wall_time": time.perf_counter() - t0}
     x, fs = initial_state(model, scen)
-    res = simulate_model(model, x, fs, track_run(model, scen))
+    # settings['rigid_track'] (not a scenario key; set by bench/stability_bench.py for the model-choice
+    # sensitivity): rigid rails instead of the track file's moving track masses
+    res = simulate_model(model, x, fs, None if settings.get("rigid_track") else track_run(model, scen))
     status = _STATUS[res["status"]]
     out = res["out"]
     t = out[:, L.OUT_COLUMNS.index("t")]
