@@ -1,0 +1,263 @@
+"""Tables and figures of docs/stability_seed000.md from the results folders (no physics here).
+
+Reads ``results/stability_seed000_*/`` (design.csv and each run's summary.json / stability.json,
+written by ``railsim doe run studies/stability_seed000_*.yaml``) and prints Markdown tables beside
+the published values of seed 000 (RTD2002-1642, tables 7-9 and figure 11), and draws
+
+* ``docs/figures/stability_seed000_friction.png`` — critical speed against the side-bearer friction
+  coefficient, both chi, tare and laden, with the seed's points (and the profile-contact sweep);
+* ``docs/figures/stability_seed000_impulse.png`` — critical speed against the impulse size.
+
+Usage::
+
+    MPLBACKEND=Agg .venv/bin/python studies/tools/stability_seed000.py [--results results] [--figures docs/figures]
+    .venv/bin/python studies/tools/stability_seed000.py --onset DIR [DIR ...]   # onset time histories (railsim simulate outputs)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+#: published values of seed 000 (m/s), for comparison only.  Table 7 laden, table 8 tare: keys (chi, mu_B).
+SEED000_FRICTION = {
+    "laden": {3.5e6: {0.4: 61, 0.3: 54, 0.1: 30, 0.05: 26, 0.0: 22.5},
+              0.75e6: {0.4: 53, 0.3: 44, 0.1: 29, 0.05: 25, 0.0: 22.5}},
+    "tare": {3.5e6: {0.4: 65, 0.3: 59, 0.1: 37, 0.05: 32, 0.0: 24},
+             0.75e6: {0.4: 58, 0.3: 49, 0.1: 35, 0.05: 31, 0.0: 24}},
+}
+SEED000_LINEAR = {"laden": 23.55, "tare": 25.0}           # eigenvalue analysis, tables 7-8
+SEED000_CONICITY_LADEN = {0.05: 69, 0.2: 61, 0.35: 57}    # table 9
+SEED000_IMPULSE_LIMIT = {"tare": 25e3, "laden": 100e3}     # N, figure 11 / §4 text
+
+
+def _value(text: str) -> float:
+    """The number of a level written with or without its unit ('25 kN' -> 25e3, '3.5e6 N*s/m' -> 3.5e6)."""
+    from railsim_cli.units import parse_quantity
+
+    parts = str(text).split()
+    if len(parts) == 1:
+        return float(parts[0])
+    unit = " ".join(parts[1:])
+    kind = {"kN": "force", "N": "force", "N*s/m": "damping"}.get(unit)
+    return float(parse_quantity(str(text), kind)) if kind else float(parts[0])
+
+
+def study_table(results: Path, study: str) -> pd.DataFrame | None:
+    """design.csv of a study joined with each run's critical speed, bracket, bound and simulations."""
+    folder = results / study
+    if not (folder / "design.csv").is_file():
+        return None
+    design = pd.read_csv(folder / "design.csv", dtype=str)
+    rows = []
+    for run_id in design["run_id"]:
+        path = folder / "runs" / run_id / "summary.json"
+        if not path.is_file():
+            rows.append({"run_id": run_id})
+            continue
+        s = json.loads(path.read_text())
+        rows.append({"run_id": run_id, "critical_speed": s.get("critical_speed"),
+                     "bound": s.get("critical_speed_bound"), "bracket": s.get("critical_speed_bracket"),
+                     "simulations": s.get("stability_simulations"), "wall_time": s.get("stability_wall_time")})
+    runs = pd.DataFrame(rows)
+    for col in ("critical_speed", "bound", "bracket", "simulations", "wall_time"):
+        if col not in runs:
+            runs[col] = np.nan
+    out = design.merge(runs, on="run_id", how="left")
+    for col in [c for c in out.columns if c.endswith("_value")]:
+        out[col[:-6] + "_si"] = [_value(v) for v in out[col]]
+    return out
+
+
+def _fmt(v) -> str:
+    if v is None or (isinstance(v, float) and np.isnan(v)):
+        return "—"
+    return f"{v:.1f}"
+
+
+def friction_tables(results: Path) -> list[str]:
+    lines: list[str] = []
+    for load, table in (("tare", 8), ("laden", 7)):
+        df = study_table(results, f"stability_seed000_friction_{load}")
+        if df is None:
+            continue
+        mus = [0.4, 0.3, 0.1, 0.05, 0.0]
+        lines.append(f"\n{load} (seed 000 table {table}; railsim / seed, m/s)\n")
+        lines.append("| chi [N s/m] | " + " | ".join(f"μ_B {m:g}" for m in mus) + " |")
+        lines.append("| --- |" + " --- |" * len(mus))
+        for chi in (3.5e6, 0.75e6):
+            cells = []
+            for m in mus:
+                sel = df[np.isclose(df["mu_B_si"], m) & np.isclose(df["chi_si"], chi)]
+                v = float(sel["critical_speed"].iloc[0]) if len(sel) and pd.notna(sel["critical_speed"].iloc[0]) else None
+                cells.append(f"{_fmt(v)} / {SEED000_FRICTION[load][chi][m]:g}")
+            lines.append(f"| {chi:.3g} | " + " | ".join(cells) + " |")
+    prof = study_table(results, "stability_seed000_profile_tare")
+    if prof is not None:
+        lines.append("\ntare, profile contact S1002/60E1 (chi 3.5e6), m/s\n")
+        lines.append("| μ_B | " + " | ".join(f"{m:g}" for m in prof["mu_B_si"]) + " |")
+        lines.append("| --- |" + " --- |" * len(prof))
+        lines.append("| critical speed | " + " | ".join(_fmt(v) for v in prof["critical_speed"]) + " |")
+    return lines
+
+
+def other_tables(results: Path) -> list[str]:
+    lines: list[str] = []
+    for load in ("tare", "laden"):
+        df = study_table(results, f"stability_seed000_impulse_{load}")
+        if df is None:
+            continue
+        lines.append(f"\nimpulse, {load} (seed 000 fig. 11: limit at {SEED000_IMPULSE_LIMIT[load] / 1e3:g} kN), m/s\n")
+        lines.append("| impulse [kN] | " + " | ".join(f"{v / 1e3:g}" for v in df["impulse_si"]) + " |")
+        lines.append("| --- |" + " --- |" * len(df))
+        lines.append("| critical speed | " + " | ".join(_fmt(v) for v in df["critical_speed"]) + " |")
+    df = study_table(results, "stability_seed000_conicity_laden")
+    if df is not None:
+        lines.append("\nconicity, laden (seed 000 table 9), railsim / seed, m/s\n")
+        lines.append("| γ | " + " | ".join(f"{v:g}" for v in df["conicity_si"]) + " |")
+        lines.append("| --- |" + " --- |" * len(df))
+        lines.append("| critical speed | " + " | ".join(
+            f"{_fmt(v)} / {SEED000_CONICITY_LADEN.get(round(g, 3), float('nan')):g}"
+            for v, g in zip(df["critical_speed"], df["conicity_si"])) + " |")
+    return lines
+
+
+def cpu_summary(results: Path) -> list[str]:
+    lines = ["\nsearch cost (wall time of each search as recorded in summary.json; one process)\n",
+             "| study | searches | simulations | wall time [s] |", "| --- | --- | --- | --- |"]
+    for folder in sorted(results.glob("stability_seed000_*")):
+        df = study_table(results, folder.name)
+        if df is None or "simulations" not in df:
+            continue
+        lines.append(f"| {folder.name} | {int(df['critical_speed'].notna().sum())} | "
+                     f"{int(np.nansum(df['simulations'].astype(float)))} | {np.nansum(df['wall_time'].astype(float)):.0f} |")
+    return lines
+
+
+def friction_figure(results: Path, out: Path) -> Path | None:
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
+    drawn = False
+    for ax, load, table in ((axes[0], "tare", 8), (axes[1], "laden", 7)):
+        df = study_table(results, f"stability_seed000_friction_{load}")
+        for chi, colour in ((3.5e6, "C0"), (0.75e6, "C1")):
+            seed = SEED000_FRICTION[load][chi]
+            ax.plot(sorted(seed), [seed[m] for m in sorted(seed)], "s--", color=colour, mfc="none",
+                    label=f"seed 000 table {table}, χ {chi:.3g}")
+            if df is not None:
+                sel = df[np.isclose(df["chi_si"], chi)].sort_values("mu_B_si")
+                ax.plot(sel["mu_B_si"], sel["critical_speed"], "o-", color=colour, label=f"railsim conical γ 0.2, χ {chi:.3g}")
+                drawn = True
+        if load == "tare":
+            prof = study_table(results, "stability_seed000_profile_tare")
+            if prof is not None:
+                prof = prof.sort_values("mu_B_si")
+                ax.plot(prof["mu_B_si"], prof["critical_speed"], "^-", color="C2", label="railsim profile S1002/60E1, χ 3.5e6")
+        ax.axhline(SEED000_LINEAR[load], color="grey", lw=0.8, ls=":", label="seed 000 eigenvalue (linear)")
+        ax.set_title(f"Y25 {load}")
+        ax.set_xlabel("side-bearer friction coefficient μ_B")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[0].set_ylabel("critical speed [m/s]")
+    if not drawn:
+        plt.close(fig)
+        return None
+    fig.tight_layout()
+    path = out / "stability_seed000_friction.png"
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def impulse_figure(results: Path, out: Path) -> Path | None:
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    drawn = False
+    for load, colour in (("tare", "C0"), ("laden", "C3")):
+        df = study_table(results, f"stability_seed000_impulse_{load}")
+        if df is None:
+            continue
+        df = df.sort_values("impulse_si")
+        ax.plot(df["impulse_si"] / 1e3, df["critical_speed"], "o-", color=colour, label=f"railsim {load} (conical γ 0.2, μ_B 0.4)")
+        ax.axvline(SEED000_IMPULSE_LIMIT[load] / 1e3, color=colour, ls=":", lw=1,
+                   label=f"seed 000 limit, {load} ({SEED000_IMPULSE_LIMIT[load] / 1e3:g} kN)")
+        drawn = True
+    if not drawn:
+        plt.close(fig)
+        return None
+    ax.set_xlabel("lateral impulse on wheelset 1 [kN] (0.05 s half-sine)")
+    ax.set_ylabel("critical speed [m/s]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = out / "stability_seed000_impulse.png"
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def _ptp_last(t: np.ndarray, x: np.ndarray, window: float) -> float:
+    m = t >= t[-1] - window
+    return float(np.ptp(x[m])) if m.any() else float("nan")
+
+
+def onset_summary(folders: list[Path], window: float = 2.0) -> list[str]:
+    """Amplitudes in the last ``window`` s of `railsim simulate` outputs (time histories at the onset).
+
+    Peak-to-peak of wheelset 1 lateral, bogie 1 and body yaw, bogie-body relative yaw, side-bearer
+    friction force; the share of the last window in which side bearer 1L sticks (|slip| below
+    1 mm/s, if the slip column is a velocity) and the dominant frequency of y_ws1.
+    """
+    lines = ["| run | speed [m/s] | y_ws1 p-t-p [mm] | f y_ws1 [Hz] | yaw bogie1 p-t-p [mrad] | yaw body p-t-p [mrad] | "
+             "bogie1-body yaw p-t-p [mrad] | F side bearer 1L p-t-p [kN] | limit μN 1L [kN] |",
+             "| --- |" + " --- |" * 8]
+    for folder in folders:
+        ts = pd.read_parquet(folder / "timeseries.parquet")
+        summ = json.loads((folder / "summary.json").read_text()) if (folder / "summary.json").is_file() else {}
+        scen = (folder / "scenario.yaml").read_text() if (folder / "scenario.yaml").is_file() else ""
+        speed = float("nan")
+        for line in scen.splitlines():
+            if line.startswith("speed:"):
+                speed = float(line.split(":", 1)[1].split("#")[0])
+        t = ts["t"].to_numpy()
+        m = t >= t[-1] - window
+        y = ts["y_ws1"].to_numpy()
+        yy = y[m] - y[m].mean()
+        freq = float("nan")
+        if yy.size > 8 and np.ptp(yy) > 0:
+            spec = np.abs(np.fft.rfft(yy * np.hanning(yy.size)))
+            f = np.fft.rfftfreq(yy.size, d=float(np.median(np.diff(t))))
+            freq = float(f[1:][np.argmax(spec[1:])])
+        rel = ts["yaw_bogie1"].to_numpy() - ts["yaw_body"].to_numpy()
+        fsb = ts["friction_sidebearer_1L"].to_numpy() if "friction_sidebearer_1L" in ts else np.zeros_like(t)
+        lines.append(f"| {folder.name} ({summ.get('status', '?')}) | {speed:.1f} | {_ptp_last(t, y, window) * 1e3:.2f} | {freq:.2f} | "
+                     f"{_ptp_last(t, ts['yaw_bogie1'].to_numpy(), window) * 1e3:.2f} | "
+                     f"{_ptp_last(t, ts['yaw_body'].to_numpy(), window) * 1e3:.3f} | {_ptp_last(t, rel, window) * 1e3:.3f} | "
+                     f"{_ptp_last(t, fsb, window) / 1e3:.2f} | |")
+    return lines
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--results", type=Path, default=Path("results"))
+    ap.add_argument("--figures", type=Path, default=Path("docs/figures"))
+    ap.add_argument("--onset", type=Path, nargs="*", help="railsim simulate output folders to summarise")
+    args = ap.parse_args(argv)
+    if args.onset:
+        print("\n".join(onset_summary(args.onset)))
+        return
+    print("\n".join(friction_tables(args.results) + other_tables(args.results) + cpu_summary(args.results)))
+    args.figures.mkdir(parents=True, exist_ok=True)
+    for p in (friction_figure(args.results, args.figures), impulse_figure(args.results, args.figures)):
+        if p:
+            print(f"figure: {p}")
+
+
+if __name__ == "__main__":
+    main()
