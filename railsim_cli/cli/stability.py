@@ -1,7 +1,9 @@
-"""``railsim stability SCENARIO.yaml [--method impulse|irregularity|ramp] [--speed-range A B] [--out DIR]``.
+"""``railsim stability SCENARIO.yaml [--method impulse|irregularity|ramp|linear] [--speed-range A B] [--out DIR]``.
 
 Nonlinear critical speed of a wagon from transient runs (coarse sweep, then bisection) and the
 stability map of seed 003 (|y_ws1|max and peak-to-peak against speed, one line per track radius).
+``--method linear``: the linear critical speed from the eigenvalues of the linearised equations
+(:mod:`railsim_cli.stability.linear`), ``linear.json`` and ``linear_damping.png``.
 Settings: the scenario's optional ``stability`` section, overridden by the options here.
 """
 
@@ -15,7 +17,7 @@ import typer
 
 def stability(
     scenario: Annotated[Path, typer.Argument(help="Scenario YAML file (or a bundled name, e.g. stability_eaos_empty_straight).")],
-    method: Annotated[Optional[str], typer.Option(help="impulse | irregularity | ramp (default: the scenario's, else impulse).")] = None,
+    method: Annotated[Optional[str], typer.Option(help="impulse | irregularity | ramp | linear (default: the scenario's, else impulse).")] = None,
     speed_range: Annotated[
         Optional[tuple[str, str]],
         typer.Option("--speed-range", help="Lowest speed and speed cap, bare numbers in m/s or with a unit ('100 km/h').",
@@ -65,7 +67,17 @@ def stability(
     if speed_range is not None:
         over["speed_min"] = parse_quantity(speed_range[0], "speed", key_path="--speed-range")
         over["speed_max"] = parse_quantity(speed_range[1], "speed", key_path="--speed-range")
+    if (method or (scen.get("stability") or {}).get("method")) == "linear":
+        # --step / --tolerance are the linear sweep step and bisection tolerance
+        over.update(sweep_step=None, tolerance=None, linear_sweep_step=step, linear_tolerance=tolerance)
     settings = parse_settings(scen.get("stability"), file=str(scenario), **over)
+    if settings["method"] == "linear":
+        if any(r not in (None, "straight", "none", "inf", "0") for r in (radius or [])):
+            raise InputError("the linear method runs on straight track only (a time-invariant linearisation)",
+                             key_path="--radius")
+        out_dir = out if out is not None else Path("results") / "stability" / str(scen.get("name", "scenario"))
+        _linear(scen, settings, str(scenario), out_dir, plot, json_out)
+        return
     radii: list[float | None] = []
     for item in radius or []:
         if str(item).strip().lower() in ("straight", "none", "inf", "0"):
@@ -127,3 +139,78 @@ def stability(
             typer.echo(f"map: {path}")
     if json_out:
         typer.echo(json.dumps(_jsonable({k: v for k, v in result.items() if k != "settings"})))
+
+
+def _linear(scen: dict, settings: dict, scenario_file: str, out_dir: Path, plot: bool, json_out: bool) -> None:
+    """``--method linear``: linear critical speed, least-damped modes, linear.json, linear_damping.png."""
+    import json
+
+    from railsim_cli.sim.simulation import _jsonable
+    import numpy as np
+
+    from railsim_cli.stability import linear as LN
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    lo, hi = settings["speed_min"], settings["speed_max"]
+    system = LN.wagon_system(scen, lo, file=scenario_file)
+    res = LN.critical_speed(system, lo, hi, step=settings["linear_sweep_step"], tolerance=settings["linear_tolerance"],
+                            relative_step=settings["linear_relative_step"])
+    v_check = res["critical_speed"] if res["bound"] == "found" else 0.5 * (lo + hi)
+    check = LN.step_check(system, v_check, (settings["linear_relative_step"], 4.0 * settings["linear_relative_step"]))
+    info = dict(system.info)
+    if system.model.pair is not None:
+        info["centred_conicity"] = LN.centred_conicity(system)
+    else:
+        from railsim_cli.sim.core import vehicle_layout as L
+        from railsim_cli.sim.core import wr_conical as W
+
+        info["conicity"] = float(system.model.p[L.P_CP + W.CP_GAMMA])
+    # the least-damped modes at a few speeds: the range ends, the quarter points and the critical speed
+    show = sorted({float(v) for v in np.linspace(lo, hi, 5)} | ({res["critical_speed"]} if res["bound"] == "found"
+                                                                 else set()))
+    tables = []
+    for v in show:
+        a = LN.analyse(system, v, settings["linear_relative_step"])
+        tables.append({"speed": v, "max_real": a["max_real"], "modes": LN.mode_table(a)})
+    result = {"scenario": scenario_file, "name": scen.get("name"), "method": "linear",
+              "critical_speed": res["critical_speed"], "bound": res["bound"], "bracket": res["bracket"],
+              "critical_mode": res["critical_mode"], "restabilises": res["restabilises"],
+              "jacobians": res["jacobians"], "wall_time": res["wall_time"], "step_check": check, "model": info,
+              "held_states": res["sweep"][0]["held_states"] if res["sweep"] else [],
+              "modes_at_speeds": tables,
+              "sweep": [{"speed": r["speed"], "max_real": r["max_real"], "modes": LN.mode_table(r, n=10)}
+                        for r in res["sweep"]],
+              "settings": {k: settings[k] for k in ("speed_min", "speed_max", "linear_sweep_step", "linear_tolerance",
+                                                    "linear_relative_step")}}
+    (out_dir / "linear.json").write_text(json.dumps(_jsonable(result), indent=2), encoding="utf-8")
+    path = None
+    if plot:
+        path = LN.plot_damping(res["sweep"], out_dir / "linear_damping.png",
+                               title=f"{scen.get('name', '')}: linear stability ({info.get('contact')} contact)",
+                               critical=res["critical_speed"] if res["bound"] == "found" else None)
+    if json_out:
+        typer.echo(json.dumps(_jsonable({k: v for k, v in result.items() if k != "sweep"})))
+        return
+    vc = res["critical_speed"]
+    if res["bound"] == "found":
+        m = res["critical_mode"]
+        typer.echo(f"linear critical speed {vc:.2f} m/s = {3.6 * vc:.1f} km/h: mode {m['frequency']:.2f} Hz, "
+                   f"wavelength {m['wavelength'] or float('nan'):.1f} m, {m['kind']} mode ({m['label']})")
+        if res["restabilises"]:
+            typer.echo("  (stable again at a higher sweep speed: see linear.json)")
+    elif res["bound"] == "above_cap":
+        typer.echo(f"linearly stable up to {hi:.2f} m/s (the speed cap)")
+    else:
+        typer.echo(f"linearly unstable already at {lo:.2f} m/s ({res['critical_mode']['label']})")
+    cont = info.get("contact")
+    gam = info.get("centred_conicity", info.get("conicity"))
+    typer.echo(f"  {cont} contact, conicity {gam:.3f}{' (tables linearised at y -> 0)' if cont == 'profile' else ''}; "
+               f"friction {info['friction_laws']} (frozen: stuck Coulomb, viscous exact); "
+               f"{res['jacobians']} Jacobians in {res['wall_time']:.1f} s; step check: eigenvalues change "
+               f"{check['eigenvalue_change']:.1e} relative")
+    for tab in tables:
+        typer.echo(f"  at {tab['speed']:6.2f} m/s (max real part {tab['max_real']:+.3f} 1/s):")
+        for m in tab["modes"][:4]:
+            typer.echo(f"    {m['real']:+8.3f} 1/s  {m['frequency']:6.3f} Hz  zeta {m['damping_ratio']:+.4f}  "
+                       f"{(m['wavelength'] or float('nan')):7.1f} m  {m['kind']:<7s} {m['label']}")
+    typer.echo(f"results: {out_dir / 'linear.json'}" + (f"; plot: {path}" if path else ""))

@@ -120,7 +120,9 @@ def modes_of(jac: np.ndarray, system: LinearSystem, speed: float) -> dict[str, A
     Records (sorted by decreasing real part): ``real`` [1/s], ``imag`` [rad/s], ``frequency`` [Hz],
     ``damping_ratio``, ``wavelength`` [m] (V/f; None for a real eigenvalue), ``trivial``,
     ``dominant_bodies`` ([(body, share)] of the kinetic energy), ``dominant_dofs`` (top 4),
-    ``label`` (largest DOF shares in words).
+    ``label`` (largest DOF shares in words), ``kind``: ``carbody`` when the car body holds at least half
+    the kinetic energy (carbody or "primary" hunting), ``bogie`` when the bogie frames and wheelsets do
+    (bogie or "secondary" hunting), ``track``, ``mixed``; ``wheelset`` for the single wheelset.
     """
     held = held_states(jac)
     keep = np.setdiff1d(np.arange(jac.shape[0]), held)
@@ -153,6 +155,10 @@ def modes_of(jac: np.ndarray, system: LinearSystem, speed: float) -> dict[str, A
         dom_b = sorted(bodies.items(), key=lambda kv: -kv[1])[:3]
         dom_d = [(system.names[pos_index[c]], float(share[c])) for c in order[:4]]
         freq = abs(la.imag) / (2.0 * math.pi)
+        body_share = bodies.get("body", 0.0)
+        running = sum(v for k, v in bodies.items() if k.startswith(("bogie", "ws")))
+        kind = ("carbody" if body_share >= 0.5 else "bogie" if running >= 0.5 else
+                "track" if bodies.get("track", 0.0) >= 0.5 else "mixed") if "body" in bodies else "wheelset"
         records.append({
             "real": float(la.real), "imag": float(abs(la.imag)), "frequency": float(freq),
             "damping_ratio": float(-la.real / abs(la)) if abs(la) > 0.0 else 0.0,
@@ -161,6 +167,7 @@ def modes_of(jac: np.ndarray, system: LinearSystem, speed: float) -> dict[str, A
             "dominant_bodies": [[b, round(s, 4)] for b, s in dom_b],
             "dominant_dofs": [[d, round(s, 4)] for d, s in dom_d],
             "label": ", ".join(f"{d} {100 * s:.0f}%" for d, s in dom_d[:3] if s >= 0.05),
+            "kind": kind, "carbody_share": round(body_share, 4), "running_gear_share": round(running, 4),
         })
     records.sort(key=lambda r: -r["real"])
     nontrivial = [r for r in records if not r["trivial"]]

@@ -12,7 +12,10 @@ from typing import Any
 from railsim_cli.errors import InputError, unknown_key_message
 from railsim_cli.units import parse_quantity
 
-METHODS = ("impulse", "irregularity", "ramp")
+METHODS = ("impulse", "irregularity", "ramp", "linear")
+#: the linear method (railsim_cli.stability.linear) sets the speed directly in the model: it may go
+#: beyond the simulator's 100 m/s (seed 003's 136 m/s jump)
+LINEAR_SPEED_CAP = 300.0
 
 #: defaults (SI) with their source or reason
 STABILITY_DEFAULTS: dict[str, Any] = {
@@ -42,6 +45,10 @@ STABILITY_DEFAULTS: dict[str, Any] = {
     # ramp-down method
     "ramp_step": 1.0,               # m/s per step of the speed ramp-down
     "ramp_dwell": 2.0,              # s at each speed of the ramp
+    # linear method (eigenvalues, railsim_cli.stability.linear): one Jacobian is ~2N RHS calls
+    "linear_sweep_step": 1.0,       # m/s, sweep spacing (fine: a mode may go unstable and back within 5 m/s)
+    "linear_tolerance": 0.01,       # m/s, bisection stops when the bracket is narrower
+    "linear_relative_step": 1e-3,   # finite-difference step / state scale (1 um, 1 urad; docs/stability_linear.md)
 }
 
 _KINDS = {
@@ -50,7 +57,8 @@ _KINDS = {
     "speed_min": "speed", "speed_max": "speed", "sweep_step": "speed", "tolerance": "speed",
     "duration": "time", "output_rate": "frequency", "window": "time", "amplitude_tolerance": "length",
     "decay_ratio": "dimensionless", "radius": "length", "cant": "length", "ramp_step": "speed",
-    "ramp_dwell": "time",
+    "ramp_dwell": "time", "linear_sweep_step": "speed", "linear_tolerance": "speed",
+    "linear_relative_step": "dimensionless",
 }
 
 #: seed 003 table 1: curve radius [m] -> superelevation [m]
@@ -88,13 +96,18 @@ def parse_settings(section: dict | None, file: str | None = None, **overrides: A
     if out["method"] not in METHODS:
         raise InputError(unknown_key_message(str(out["method"]), METHODS, "stability method"), file=file,
                          key_path="stability.method")
-    if not 0.0 < out["speed_min"] < out["speed_max"] <= 100.0:
-        raise InputError(f"need 0 < speed_min < speed_max <= 100 m/s (the simulator's range), got "
+    cap = LINEAR_SPEED_CAP if out["method"] == "linear" else 100.0
+    if not 0.0 < out["speed_min"] < out["speed_max"] <= cap:
+        raise InputError(f"need 0 < speed_min < speed_max <= {cap:g} m/s (the {'linear method' if cap > 100 else 'simulator'}'s range), got "
                          f"{out['speed_min']:g} and {out['speed_max']:g} m/s", file=file,
                          key_path="stability.speed_max")
-    for key in ("sweep_step", "tolerance", "duration", "window", "amplitude_tolerance", "ramp_step", "ramp_dwell"):
+    for key in ("sweep_step", "tolerance", "duration", "window", "amplitude_tolerance", "ramp_step", "ramp_dwell",
+                "linear_sweep_step", "linear_tolerance"):
         if out[key] <= 0.0:
             raise InputError(f"{key} must be positive", file=file, key_path=f"stability.{key}")
+    if not 1e-6 <= out["linear_relative_step"] <= 0.1:
+        raise InputError("linear_relative_step must lie in [1e-6, 0.1] (a share of the state scale)", file=file,
+                         key_path="stability.linear_relative_step")
     if out["duration"] < 2.0 * out["window"]:
         raise InputError(f"duration ({out['duration']:g} s) must cover two decay windows ({out['window']:g} s)",
                          file=file, key_path="stability.duration")
