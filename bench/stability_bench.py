@@ -249,8 +249,89 @@ def seed003(part: str, only: list[str] | None = None) -> None:
                     res = _multi(f"stability_eaos_{load}_straight", [], radius=radius, speed_max=80.0, tolerance=1.0)
                     print(_line(key, res), flush=True)
                     _save("curves", {key: res})
+    if part == "contact":
+        seed003_contact()
+    if part == "table":
+        seed003_table_runs()
     if part in ("maps", "all"):
         seed003_maps()
+
+
+def seed003_contact() -> dict:
+    """Item 2 of docs/stability_seed003.md: railsim's Δr(y) of S1002/60E1 1:40 at small y against
+    Manchester benchmark A-2.2 (CONTACT's elastic solution, tests/data), and the table resolution."""
+    import numpy as np
+    import pandas as pd
+
+    from railsim_cli.sim.contact.conicity import equivalent_conicity
+    from railsim_cli.sim.contact.wheelset import wheelset_on_track
+
+    d = pd.read_csv(REPO / "tests" / "data" / "mbench_a22_contact_positions.csv", comment="#")
+    d = d[d.y_mm <= 4.5]
+    yb = d.y_mm.to_numpy() * 1e-3
+    drb = (d.right_z_wheel_mm - d.left_z_wheel_mm).to_numpy() * 1e-3
+    yb2, drb2 = np.concatenate([-yb[:0:-1], yb]), np.concatenate([-drb[:0:-1], drb])
+    out: dict = {"benchmark": {"y": yb.tolist(), "delta_r": drb.tolist()}}
+    grids = {"default (0.05 mm x 2 mrad)": {}, "fine (0.01 mm x 1 mrad)": {"q_step": 1e-5, "roll_step": 1e-3}}
+    amps = [0.5e-3, 1e-3, 1.5e-3, 2e-3, 3e-3, 4e-3]
+    yy = np.arange(-0.012, 0.0120001, 0.00005)
+    out["gamma_benchmark"] = equivalent_conicity(yb2, drb2, [a for a in amps if a <= 4e-3]).tolist()
+    print("benchmark A-2.2 (CONTACT, elastic 10 kN, with yaw): gamma_e at",
+          [f"{a * 1e3:g}" for a in amps], "mm:", np.round(out["gamma_benchmark"], 3))
+    for label, opts in grids.items():
+        t0 = time.perf_counter()
+        ws = wheelset_on_track("S1002", "60E1", 1 / 40, 1.435, 1.360, 0.46, **opts)
+        build = time.perf_counter() - t0
+        small = np.arange(0.0, 3.00001e-3, 0.1e-3)
+        dr_small = ws.delta_r(small)
+        dr_b = ws.delta_r(yb)
+        g = equivalent_conicity(yy, ws.delta_r(yy), amps)
+        g_b = equivalent_conicity(yb2, np.concatenate([-dr_b[:0:-1], dr_b]), amps[:-1] + [4e-3])
+        out[label] = {"build_s": build, "y_small": small.tolist(), "delta_r_small": dr_small.tolist(),
+                      "delta_r_at_benchmark_y": dr_b.tolist(), "gamma": g.tolist(),
+                      "gamma_sampled_at_benchmark_y": g_b.tolist()}
+        print(f"railsim {label} (table {build:.1f} s): gamma_e", np.round(g, 3),
+              "; sampled at the benchmark's 0.5 mm points", np.round(g_b, 3))
+        print("   y [mm]   " + " ".join(f"{v * 1e3:6.2f}" for v in yb))
+        print("   dr bench " + " ".join(f"{v * 1e3:6.3f}" for v in drb))
+        print("   dr rails " + " ".join(f"{v * 1e3:6.3f}" for v in dr_b))
+        print("   small y [mm] " + " ".join(f"{v * 1e3:.1f}:{w * 1e3:.3f}" for v, w in zip(small, dr_small)))
+    _save("contact", out)
+    return out
+
+
+def seed003_table_runs() -> dict:
+    """Item 2b: the same transients with the run's contact table on a finer grid (q 0.02 mm, roll
+    1 mrad instead of configs/profiles/contact.yaml's 0.05 mm x 2 mrad).  The grid is not a scenario
+    key: this bench replaces the defaults reader for the process (the table cache is keyed by the grid)."""
+    import railsim_cli.sim.contact.defaults as cdef
+    from railsim_cli.sim.scenario import load_scenario
+    from railsim_cli.stability import parse_settings
+    from railsim_cli.stability.transient import run_transient
+
+    original = cdef.contact_defaults
+    cases = [("empty", 20.0), ("empty", 24.0), ("loaded", 15.0), ("loaded", 20.0)]
+    out: dict = {}
+    for label, patch in (("default 0.05 mm x 2 mrad", None), ("fine 0.02 mm x 1 mrad", (2e-5, 1e-3))):
+        if patch is None:
+            cdef.contact_defaults = original
+        else:
+            def finer(patch=patch):
+                d = original()
+                d["q_step"], d["roll_step"] = patch
+                return d
+            cdef.contact_defaults = finer
+        for load, v in cases:
+            scen = load_scenario(SCEN / f"stability_eaos_{load}_straight.yaml")
+            st = parse_settings(scen.get("stability"))
+            r = run_transient(scen, st, v, keep_signal=False)
+            key = f"{load} {v:g} m/s, {label}"
+            out[key] = {k: r[k] for k in ("ptp_end", "ratio", "y_abs_max_end", "state", "wall_time")}
+            print(f"  {key}: p-t-p {r['ptp_end'] * 1e3:.3f} mm, ratio {r['ratio']:.3f}, |y|max "
+                  f"{r['y_abs_max_end'] * 1e3:.3f} mm ({r['wall_time']:.1f} s)", flush=True)
+    cdef.contact_defaults = original
+    _save("table", out)
+    return out
 
 
 def seed003_maps() -> None:
@@ -293,7 +374,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--validation", action="store_true", help="also run the seed comparisons (long)")
     ap.add_argument("--part", choices=["all", "eaos", "y25"], default="all", help="which comparisons")
     ap.add_argument("--no-bench", action="store_true", help="skip the timed search")
-    ap.add_argument("--seed003", choices=["refresh", "sensitivity", "curves", "maps", "all"],
+    ap.add_argument("--seed003", choices=["refresh", "sensitivity", "curves", "contact", "table", "maps", "all"],
                     help="seed 003 Eaos runs of docs/stability_seed003.md (implies --no-bench)")
     ap.add_argument("--only", action="append", help="with --seed003: only cases whose name contains this")
     args = ap.parse_args(argv)

@@ -49,7 +49,8 @@ def _settings(**kw):
 def test_named_readings_are_the_documented_values():
     assert READINGS["any_cycle"] == 0.5e-3
     assert READINGS["seed003_onset"] == 1.0e-3      # seed 003 §4: "approximately 0.001 m"
-    assert READINGS["flange_hunting"] == 4.0e-3
+    assert READINGS["large_cycle"] == 4.0e-3
+    assert READINGS["flange_hunting"] == pytest.approx(2 * 4.86e-3, abs=0.05e-3)   # flange root both sides
     assert reading_tolerance("seed003_onset") == 1.0e-3
     assert reading_tolerance(2e-3) == 2e-3
     with pytest.raises(InputError, match="seed003_onset"):
@@ -78,7 +79,8 @@ def test_shared_search_equals_separate_searches_and_saves_simulations():
     res = critical_speeds({}, _settings(), READINGS, runner=run)
     expected = {"any_cycle": V_SMALL + 0.5e-3 / 0.2e-3,       # 17.5 m/s
                 "seed003_onset": V_SMALL + 1e-3 / 0.2e-3,     # 20 m/s
-                "flange_hunting": V_HUNT}                      # 3 mm < 4 mm until the jump at 30 m/s
+                "large_cycle": V_HUNT,                         # 3 mm < 4 mm until the jump at 30 m/s
+                "flange_hunting": V_HUNT}
     n_separate = 0
     for name, tol in READINGS.items():
         r = res["readings"][name]
@@ -89,7 +91,7 @@ def test_shared_search_equals_separate_searches_and_saves_simulations():
         assert r["bracket"] == alone["bracket"]
         lo, hi = r["bracket"]
         assert lo <= expected[name] <= hi and hi - lo <= 0.25
-    # one simulation per distinct speed: the 11-speed sweep is shared by the three readings
+    # one simulation per distinct speed: the 11-speed sweep is shared by the readings
     assert res["simulations"] == len(calls) == len(set(calls))
-    assert res["simulations"] <= n_separate - 2 * 11
+    assert res["simulations"] <= n_separate - (len(READINGS) - 1) * 11
     assert [r["speed"] for r in res["runs"]] == sorted(set(calls))

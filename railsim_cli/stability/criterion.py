@@ -33,10 +33,15 @@ READINGS: dict[str, float] = {
     # seed 003 §4 (R 6000 m, nominal k_zy): "The critical velocity v_n = 45 m/s was assumed
     # arbitrarily. Peak-to-peak values reach approximately 0.001 m at this velocity."
     "seed003_onset": 1.0e-3,
-    # large-amplitude (flange-reaching) hunting: above the 0.5-3 mm small-amplitude cycle of
-    # S1002/60E1 1:40 and well below flange-to-flange hunting (12-16 mm peak-to-peak); the
-    # flangeway clearance is about ±5 mm (docs/stability_seed003.md)
-    "flange_hunting": 4.0e-3,
+    # a cycle larger than the small-amplitude cycle of S1002/60E1 1:40 as first seen (0.5-3 mm
+    # peak-to-peak): the "flange-reaching" number of the first issue-11 table; the 80 % k_zy wagon's
+    # small cycle reaches 4.0 mm at 20 m/s, so this reading is at the edge of that cycle
+    "large_cycle": 4.0e-3,
+    # flange-to-flange hunting: a cycle touching the flange root on both sides, 2 x 4.86 mm, the
+    # lateral displacement of the tread -> flange-root contact jump of S1002/60E1 1:40 at
+    # 1435/1360 mm (docs/contact.md); settled runs are either <= 4.0 mm or >= 13.8 mm peak-to-peak
+    # (docs/stability_seed003.md), so the reading does not sit on a branch of solutions
+    "flange_hunting": 9.7e-3,
 }
 
 
