@@ -177,7 +177,7 @@ def _linear(scen: dict, settings: dict, scenario_file: str, out_dir: Path, plot:
               "critical_mode": res["critical_mode"], "restabilises": res["restabilises"],
               "jacobians": res["jacobians"], "wall_time": res["wall_time"], "step_check": check, "model": info,
               "held_states": res["sweep"][0]["held_states"] if res["sweep"] else [],
-              "modes_at_speeds": tables,
+              "modes_at_speeds": tables, "unstable_families": LN.unstable_families(res["sweep"]),
               "sweep": [{"speed": r["speed"], "max_real": r["max_real"], "modes": LN.mode_table(r, n=10)}
                         for r in res["sweep"]],
               "settings": {k: settings[k] for k in ("speed_min", "speed_max", "linear_sweep_step", "linear_tolerance",
@@ -202,6 +202,10 @@ def _linear(scen: dict, settings: dict, scenario_file: str, out_dir: Path, plot:
         typer.echo(f"linearly stable up to {hi:.2f} m/s (the speed cap)")
     else:
         typer.echo(f"linearly unstable already at {lo:.2f} m/s ({res['critical_mode']['label']})")
+    fams = LN.unstable_families(res["sweep"])
+    if fams:
+        typer.echo("  unstable mode families (sweep grid): " + "; ".join(
+            f"{k} " + ", ".join(f"{a:.0f}-{b:.0f}" for a, b in v) + " m/s" for k, v in fams.items()))
     cont = info.get("contact")
     gam = info.get("centred_conicity", info.get("conicity"))
     typer.echo(f"  {cont} contact, conicity {gam:.3f}{' (tables linearised at y -> 0)' if cont == 'profile' else ''}; "

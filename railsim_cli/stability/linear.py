@@ -60,6 +60,9 @@ import numpy as np
 
 #: |λ| below this [1/s] is a trivial (rigid-body / drift) mode, excluded from the criterion
 TRIVIAL_MODE = 1e-4
+#: a mode is unstable when its real part exceeds this [1/s] (a doubling time of 8 days: above the
+#: round-off of the eigenvalues, ~1e-12·‖J‖, and below any physical growth)
+UNSTABLE_MARGIN = 1e-6
 #: default relative finite-difference step (h_j = RELATIVE_STEP · scale_j)
 RELATIVE_STEP = 1e-3
 #: modes above this frequency [Hz] are left out of the plots and mode tables (contact/vertical modes);
@@ -223,7 +226,7 @@ def critical_speed(system: LinearSystem, speed_min: float, speed_max: float, ste
         r.pop("jacobian")
         sweep.append(r)
     count = len(sweep)
-    unstable = [r["max_real"] > 0.0 for r in sweep]
+    unstable = [r["max_real"] > UNSTABLE_MARGIN for r in sweep]
     out: dict[str, Any] = {"sweep": sweep if keep_sweep else [], "restabilises": False}
     if not any(unstable):
         out.update(critical_speed=None, bound="above_cap", critical_mode=None, bracket=[speed_max, None])
@@ -240,7 +243,7 @@ def critical_speed(system: LinearSystem, speed_min: float, speed_max: float, ste
             r = analyse(system, mid, relative_step)
             r.pop("jacobian")
             count += 1
-            if r["max_real"] > 0.0:
+            if r["max_real"] > UNSTABLE_MARGIN:
                 hi, rhi = mid, r
             else:
                 lo = mid
@@ -520,6 +523,43 @@ def single_wheelset_system(*, speed: float, lateral_stiffness: float = 0.0, yaw_
 
 # ----------------------------------------------------------------------------------------------
 # reports
+
+def mode_family(mode: dict) -> str:
+    """``carbody yaw`` / ``carbody sway`` (lateral + roll) / ``carbody vertical`` for a carbody mode (the
+    body DOF group with the largest share among its dominant DOFs), else the mode's ``kind``."""
+    if mode.get("kind") != "carbody":
+        return str(mode.get("kind"))
+    shares = {"yaw": 0.0, "sway": 0.0, "vertical": 0.0}
+    for name, share in mode["dominant_dofs"]:
+        if name.startswith("body."):
+            dof = name.split(".", 1)[1]
+            shares["yaw" if dof == "yaw" else "sway" if dof in ("y", "roll") else "vertical"] += share
+    return "carbody " + max(shares, key=shares.get)
+
+
+def unstable_families(sweep: list[dict]) -> dict[str, list[list[float]]]:
+    """Speed intervals [[first, last], ...] of the sweep (its grid) where a mode of each family
+    (:func:`mode_family`) is unstable (real part > ``UNSTABLE_MARGIN``)."""
+    out: dict[str, list[list[float]]] = {}
+    speeds = [r["speed"] for r in sweep]
+    for fam in sorted({mode_family(m) for r in sweep for m in r["modes"] if m["real"] > UNSTABLE_MARGIN
+                       and not m["trivial"]}):
+        flags = [any(mode_family(m) == fam and m["real"] > UNSTABLE_MARGIN and not m["trivial"] for m in r["modes"])
+                 for r in sweep]
+        runs, start = [], None
+        for v, f in zip(speeds, flags):
+            if f and start is None:
+                start = v
+            if f:
+                end = v
+            if not f and start is not None:
+                runs.append([start, end])
+                start = None
+        if start is not None:
+            runs.append([start, end])
+        out[fam] = runs
+    return out
+
 
 def mode_table(result: dict, max_frequency: float = PLOT_MAX_FREQUENCY, n: int = 5) -> list[dict]:
     """The ``n`` least-damped non-trivial modes below ``max_frequency`` [Hz] of one analysis."""

@@ -1,0 +1,211 @@
+"""Linear stability (railsim_cli.stability.linear): timing, and the parameter studies of docs/stability_linear.md.
+
+    .venv/bin/python bench/stability_linear_bench.py            # time of one Jacobian and of one search
+    .venv/bin/python bench/stability_linear_bench.py --study    # + the studies: tables (markdown) and
+                                                                #   docs/figures/stability_linear_*.png
+
+One process, one core (the Jacobian is a Python loop over numba RHS calls).  The study's records go
+to results/stability_linear/study.json (git-ignored).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import time
+from pathlib import Path
+
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+import numpy as np  # noqa: E402
+
+from railsim_cli.sim.scenario import load_scenario  # noqa: E402
+from railsim_cli.stability import linear as LN  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+FIG = ROOT / "docs" / "figures"
+OUT = ROOT / "results" / "stability_linear"
+V_MIN, V_MAX, V_STEP = 5.0, 200.0, 1.0
+
+LOADS = {"loaded": ("stability_eaos_loaded_straight", 5560e3, 138e3),
+         "empty": ("stability_eaos_empty_straight", 3890e3, 42e3)}
+CONTACTS = {"cone 0.10": ["contact.model=conical", "contact.conicity=0.10"],
+            "cone 0.18": ["contact.model=conical", "contact.conicity=0.18"],
+            "cone 0.25": ["contact.model=conical", "contact.conicity=0.25"],
+            "profile": []}
+
+
+def system(name: str, sets: list[str]):
+    return LN.wagon_system(load_scenario(name, sets), 20.0)
+
+
+def search(name: str, sets: list[str]) -> dict:
+    sysm = system(name, sets)
+    res = LN.critical_speed(sysm, V_MIN, V_MAX, step=V_STEP, tolerance=0.02)
+    cm = res["critical_mode"]
+    rec = {"critical_speed": res["critical_speed"], "bound": res["bound"],
+           "mode": None if cm is None else {k: cm[k] for k in ("frequency", "wavelength", "kind", "label")},
+           "family": None if cm is None else LN.mode_family(cm),
+           "families": LN.unstable_families(res["sweep"]), "jacobians": res["jacobians"],
+           "wall_time": res["wall_time"]}
+    if sysm.model.pair is not None:
+        rec["centred_conicity"] = LN.centred_conicity(sysm)
+    rec["_sweep"] = res["sweep"]
+    return rec
+
+
+def timing() -> None:
+    for label, sets in (("conical 0.18", CONTACTS["cone 0.18"]), ("profile (S1002/60E1, flexible track)", [])):
+        sysm = system("stability_eaos_loaded_straight", sets)
+        LN.analyse(sysm, 20.0)  # warm-up (numba cache load)
+        n = 5
+        t0 = time.perf_counter()
+        for _ in range(n):
+            LN.analyse(sysm, 20.0)
+        t_jac = (time.perf_counter() - t0) / n
+        t0 = time.perf_counter()
+        res = LN.critical_speed(sysm, 10.0, 100.0, step=1.0, tolerance=0.01)
+        t_search = time.perf_counter() - t0
+        print(f"Eaos loaded, {label}: {sysm.x0.size} states, one Jacobian {1e3 * t_jac:.1f} ms "
+              f"({2 * sysm.x0.size} RHS calls, {1e6 * t_jac / (2 * sysm.x0.size):.0f} us each); search 10-100 m/s "
+              f"(1 m/s sweep + bisection to 0.01 m/s): {res['jacobians']} Jacobians, {t_search:.2f} s, "
+              f"V_lin = {res['critical_speed']:.2f} m/s")
+
+
+def fmt_v(rec: dict) -> str:
+    if rec["bound"] != "found":
+        return "> 200" if rec["bound"] == "above_cap" else "< 5"
+    return f"{rec['critical_speed']:.1f}"
+
+
+def fmt_fam(rec: dict) -> str:
+    return "; ".join(f"{k} " + ",".join(f"{a:.0f}-{b:.0f}" for a, b in v) for k, v in rec["families"].items())
+
+
+def study() -> None:
+    import matplotlib.pyplot as plt
+
+    OUT.mkdir(parents=True, exist_ok=True)
+    FIG.mkdir(parents=True, exist_ok=True)
+    records: dict = {}
+    # ---- 1. lateral primary stiffness k_zy
+    factors = [0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1]
+    print("\n### k_zy (lateral primary stiffness per axle box), linear critical speed [m/s] and critical mode\n")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    for ax, (load, (scen, kzy, _c)) in zip(axes, LOADS.items()):
+        print(f"\n{load} (nominal k_zy {kzy / 1e3:.0f} kN/m)\n")
+        print("| contact | " + " | ".join(f"{f:.0%}" for f in factors) + " |")
+        print("|---|" + "---|" * len(factors))
+        for contact, sets in CONTACTS.items():
+            row = []
+            vs = []
+            for f in factors:
+                rec = search(scen, sets + [f"vehicle.primary.lateral_stiffness={f * kzy:.6g}"])
+                sweep = rec.pop("_sweep")
+                records[f"kzy/{load}/{contact}/{f}"] = rec
+                row.append(f"{fmt_v(rec)} ({rec['family']})" if rec["family"] else fmt_v(rec))
+                vs.append(rec["critical_speed"] if rec["bound"] == "found" else np.nan)
+                if f == 1.0 and contact == "profile":
+                    LN.plot_damping(sweep, FIG / f"stability_linear_eaos_{load}_profile_damping.png",
+                                    title=f"Eaos {load}, profile contact (S1002/60E1 1:40), nominal: linear modes",
+                                    critical=rec["critical_speed"])
+                if f == 1.0 and contact == "cone 0.18":
+                    LN.plot_damping(sweep, FIG / f"stability_linear_eaos_{load}_cone018_damping.png",
+                                    title=f"Eaos {load}, cone 0.18, nominal: linear modes",
+                                    critical=rec["critical_speed"])
+            print(f"| {contact} | " + " | ".join(row) + " |")
+            ax.plot(np.array(factors) * 100, vs, "o-", label=contact)
+        ax.set_title(f"Eaos {load}")
+        ax.set_xlabel("k_zy [% of nominal]")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("linear critical speed [m/s]")
+    axes[0].legend()
+    fig.tight_layout()
+    fig.savefig(FIG / "stability_linear_kzy.png", dpi=110)
+    plt.close(fig)
+    print("\nunstable families (sweep grid, m/s), k_zy 80 % / 100 %:\n")
+    for load in LOADS:
+        for contact in CONTACTS:
+            for f in (0.8, 1.0):
+                rec = records[f"kzy/{load}/{contact}/{f}"]
+                print(f"- {load}, {contact}, {f:.0%}: {fmt_fam(rec)}")
+    # ---- 2. primary yaw stiffness through the lateral semi-spacing b of the horn guides
+    bs = [0.6, 0.7, 0.8, 0.9, 1.0, 1.1]
+    cz = [21e3, 42e3, 69e3, 138e3, 276e3]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    print("\n### primary lateral semi-spacing b (yaw stiffness 2 k_zx b² per wheelset)\n")
+    print("| load, contact | " + " | ".join(f"{b:.1f} m" for b in bs) + " |")
+    print("|---|" + "---|" * len(bs))
+    for load, (scen, _k, _c) in LOADS.items():
+        for contact in ("cone 0.18", "profile"):
+            row, vs = [], []
+            for b in bs:
+                rec = search(scen, CONTACTS[contact] + [f"vehicle.geometry.primary_lateral_semi_spacing={b}"])
+                rec.pop("_sweep")
+                records[f"b/{load}/{contact}/{b}"] = rec
+                row.append(f"{fmt_v(rec)} ({rec['family']})" if rec["family"] else fmt_v(rec))
+                vs.append(rec["critical_speed"] if rec["bound"] == "found" else np.nan)
+            print(f"| {load}, {contact} | " + " | ".join(row) + " |")
+            axes[0].plot(bs, vs, "o-", label=f"{load}, {contact}")
+    print("\n### lateral primary damping c_zy per axle box\n")
+    print("| load, contact | " + " | ".join(f"{c / 1e3:.0f} kN·s/m" for c in cz) + " |")
+    print("|---|" + "---|" * len(cz))
+    for load, (scen, _k, _c) in LOADS.items():
+        for contact in ("cone 0.18", "profile"):
+            row, vs = [], []
+            for c in cz:
+                rec = search(scen, CONTACTS[contact] + [f"vehicle.primary.lenoir_friction.damping_lateral={c}"])
+                rec.pop("_sweep")
+                records[f"czy/{load}/{contact}/{c}"] = rec
+                row.append(f"{fmt_v(rec)} ({rec['family']})" if rec["family"] else fmt_v(rec))
+                vs.append(rec["critical_speed"] if rec["bound"] == "found" else np.nan)
+            print(f"| {load}, {contact} | " + " | ".join(row) + " |")
+            axes[1].plot(np.array(cz) / 1e3, vs, "o-", label=f"{load}, {contact}")
+    axes[0].set_xlabel("primary lateral semi-spacing b [m]")
+    axes[1].set_xlabel("lateral primary damping c_zy [kN s/m]")
+    axes[1].set_xscale("log")
+    axes[0].set_ylabel("linear critical speed [m/s]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(FIG / "stability_linear_b_czy.png", dpi=110)
+    plt.close(fig)
+    # ---- 3. Y25 (friction dampers) with seed 000's cone 0.2
+    print("\n### Y25, cone 0.2 (seed 000's contact): linear critical speed [m/s]\n")
+    cases = {"friction stuck (series stiffness)": [],
+             "side-bearer friction 0": ["vehicle.secondary.side_bearer_friction_coefficient=0"],
+             "all friction 0": ["vehicle.secondary.side_bearer_friction_coefficient=0",
+                                "vehicle.secondary.pivot_friction_coefficient=0",
+                                "vehicle.primary.lenoir_friction_coefficient=0"]}
+    print("| case | laden | tare |")
+    print("|---|---|---|")
+    for case, extra in cases.items():
+        row = []
+        for scen in ("stability_y25_laden_straight", "stability_y25_tare_straight"):
+            rec = search(scen, ["contact.model=conical", "contact.conicity=0.2"] + extra)
+            sweep = rec.pop("_sweep")
+            records[f"y25/{scen}/{case}"] = rec
+            row.append(f"{fmt_v(rec)} ({rec['family']}, {rec['mode']['frequency']:.2f} Hz)" if rec["mode"]
+                       else fmt_v(rec))
+            if case.startswith("friction stuck") and "laden" in scen:
+                LN.plot_damping(sweep, FIG / "stability_linear_y25_laden_damping.png",
+                                title="Y25 laden, cone 0.2, friction stuck: linear modes",
+                                critical=rec["critical_speed"])
+        print(f"| {case} | " + " | ".join(row) + " |")
+    (OUT / "study.json").write_text(json.dumps(records, indent=1, default=float), encoding="utf-8")
+    print(f"\nrecords: {OUT / 'study.json'}")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--study", action="store_true", help="run the parameter studies (about 10 min)")
+    args = ap.parse_args()
+    timing()
+    if args.study:
+        study()
+
+
+if __name__ == "__main__":
+    main()
