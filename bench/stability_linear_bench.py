@@ -83,6 +83,23 @@ def fmt_fam(rec: dict) -> str:
     return "; ".join(f"{k} " + ",".join(f"{a:.0f}-{b:.0f}" for a, b in v) for k, v in rec["families"].items())
 
 
+def study_secondary() -> None:
+    """Does the carbody instability vanish anywhere (the seed's jump)?  Loaded wagon, k_zy 80 / 100 %,
+    the secondary yaw damping of the side bearers (longitudinal c_2x at ±0.85 m) up to x30."""
+    print("\n### secondary yaw damping c_2x (side bearers, longitudinal) and k_zy, loaded: V_lin [m/s] and "
+          "unstable families (sweep grid, m/s)\n")
+    print("| contact | c_2x [kN·s/m] | k_zy | V_lin | unstable families |")
+    print("|---|---|---|---|---|")
+    for contact in ("cone 0.18", "profile"):
+        for c2x in (10e3, 30e3, 100e3, 300e3):
+            for f in (0.8, 1.0):
+                rec = search("stability_eaos_loaded_straight", CONTACTS[contact] + [
+                    f"vehicle.primary.lateral_stiffness={f * 5560e3:.6g}",
+                    f"vehicle.secondary.side_bearer_friction.damping_longitudinal={c2x}"])
+                rec.pop("_sweep")
+                print(f"| {contact} | {c2x / 1e3:.0f} | {f:.0%} | {fmt_v(rec)} ({rec['family']}) | {fmt_fam(rec)} |")
+
+
 def study() -> None:
     import matplotlib.pyplot as plt
 
@@ -201,10 +218,13 @@ def study() -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--study", action="store_true", help="run the parameter studies (about 10 min)")
+    ap.add_argument("--secondary", action="store_true", help="the secondary-damping scan (about 2 min)")
     args = ap.parse_args()
     timing()
     if args.study:
         study()
+    if args.secondary:
+        study_secondary()
 
 
 if __name__ == "__main__":

@@ -234,3 +234,37 @@ def test_cli_linear(tmp_path):
     bad = CliRunner().invoke(app, ["stability", "stability_eaos_loaded_straight", "--method", "linear",
                                    "--radius", "2000", "--out", str(tmp_path)])
     assert bad.exit_code == 2
+
+
+@pytest.fixture(scope="module")
+def eaos_profile():
+    from railsim_cli.sim.scenario import load_scenario
+
+    scen = load_scenario("stability_eaos_loaded_straight")
+    return scen, LN.wagon_system(scen, 20.0)
+
+
+@pytest.mark.parametrize("offset", [-3.0, +3.0])
+def test_wagon_profile_contact_growth_rate_matches_transient(eaos_profile, offset):
+    """Profile contact (S1002/60E1 1:40, flexible track): the linearisation holds the tables' slope at
+    y -> 0 (γ 0.10), valid only while |y| stays below ~0.1 mm (the pair's rolling radii jump between 0.1
+    and 0.3 mm: secant conicity 0.86 at 0.3 mm).  A 0.002 mm irregularity, peaks fitted below 0.02 mm:
+    the transient's growth rate and frequency are the least-damped eigenvalue's (0.03 1/s, 1 %).  (With
+    peaks up to 0.05 mm the growth rate was already 13 % above the linear one: the secant conicity rises
+    from 0.103 at 1e-5 m to 0.106 at 0.1 mm and the rolling-radius jump is near.)"""
+    from railsim_cli.stability.settings import parse_settings
+    from railsim_cli.stability.transient import run_transient
+
+    scen, sysm = eaos_profile
+    crit = LN.critical_speed(sysm, 20.0, 40.0, step=2.0, tolerance=0.05)
+    assert crit["bound"] == "found"
+    v = crit["critical_speed"] + offset
+    mode = LN.analyse(sysm, v)["modes"][0]
+    st = parse_settings(scen["stability"], irregularity_amplitude=0.002e-3, duration=12.0)
+    run = run_transient(scen, st, v)
+    sigma, freq = _growth_rate(run["t"], run["y_ws1"], st["irregularity_position"] / v + 4.0, y_max=0.02e-3)
+    print(f"profile, V {v:.2f}: linear {mode['real']:+.4f} 1/s {mode['frequency']:.3f} Hz; transient {sigma:+.4f} "
+          f"1/s {freq:.3f} Hz")
+    assert np.sign(sigma) == np.sign(offset) == np.sign(mode["real"])
+    assert sigma == pytest.approx(mode["real"], abs=0.03)
+    assert freq == pytest.approx(mode["frequency"], rel=0.01)
