@@ -253,6 +253,12 @@ def seed003(part: str, only: list[str] | None = None) -> None:
         seed003_contact()
     if part == "table":
         seed003_table_runs()
+    if part == "tables":
+        seed003_tables()
+    if part == "two_minima":
+        seed003_two_minima()
+    if part == "zone_split":
+        seed003_zone_split()
     if part in ("maps", "all"):
         seed003_maps()
 
@@ -334,6 +340,107 @@ def seed003_table_runs() -> dict:
     return out
 
 
+def seed003_two_minima() -> dict:
+    """Item 2b: the vertical gap of a centred S1002 on 60E1 1:40 has two local minima in the tread
+    (wheel coordinates about +2 to +4 mm and -7 to -8 mm) whose heights differ by less than the Hertz
+    approach of an Eaos wheel over |y| < 0.5 mm; the table keeps the lowest one per zone, so the
+    contact point (and Δr) jumps.  Zero relative roll (the roll at |y| < 1 mm is < 0.06 mrad)."""
+    import numpy as np
+
+    from railsim_cli.sim.contact.geometry import _surface, nominal_offset
+    from railsim_cli.sim.profiles import inclined_rail, load_profile
+
+    w = load_profile("S1002", kind="wheel")
+    r = inclined_rail(load_profile("60E1", kind="rail"), 1 / 40)
+    ws, rs = _surface(w, 2e-5), _surface(r, 2e-5)
+    qn = nominal_offset(w, r)
+    rows = []
+    for y in np.arange(-1.0, 1.00001, 0.1) * 1e-3:
+        q = qn + y
+        zw = np.interp(rs["y"] - q, ws["y"], ws["z"], left=np.inf, right=np.inf)
+        g = zw - rs["z"]
+        i = np.where((g[1:-1] < g[:-2]) & (g[1:-1] <= g[2:]) & np.isfinite(g[1:-1]))[0] + 1
+        mins = sorted((float(g[k]), float(rs["y"][k] - q)) for k in i)
+        rows.append({"y": float(y), "minima": mins[:2]})
+        txt = "  ".join(f"{m[1] * 1e3:+6.2f} mm: {(m[0] - mins[0][0]) * 1e3:.4f}" for m in mins[:2])
+        print(f"  y {y * 1e3:+.1f} mm (flanging side +): wheel y and gap above the lowest: {txt}")
+    _save("two_minima", {"rows": rows})
+    return {"rows": rows}
+
+
+def seed003_zone_split() -> dict:
+    """Item 2b, dynamic check: the tread's second gap minimum as its own contact point.  The table is
+    built with its zone split at wheel y = -3 mm (between the two tread minima) instead of the
+    default (the flange-root jump), so the two tread points carry load at once with their own
+    penetration: a two-point elastic tread contact.  Valid only below flange contact (the tread point
+    of a flanging wheel then shares the zone with the flange), i.e. for the small-amplitude cycle.
+    The table cache is keyed without the split: this runs with RAILSIM_CACHE=off."""
+    import functools
+
+    os.environ["RAILSIM_CACHE"] = "off"
+    import railsim_cli.sim.contact.geometry as geo
+    from railsim_cli.sim.scenario import load_scenario
+    from railsim_cli.stability import parse_settings
+    from railsim_cli.stability.transient import run_transient
+
+    original = geo.build_contact_table
+    cases = [("empty", 20.0), ("empty", 24.0), ("empty", 26.0), ("loaded", 12.5), ("loaded", 15.0), ("loaded", 20.0),
+             ("loaded", 25.0)]
+    out: dict = {}
+    for label, split in (("default split", None), ("tread split at -3 mm", -3e-3)):
+        geo.build_contact_table = original if split is None else functools.partial(original, zone_split=split)
+        for load, v in cases:
+            scen = load_scenario(SCEN / f"stability_eaos_{load}_straight.yaml")
+            st = parse_settings(scen.get("stability"))
+            r = run_transient(scen, st, v, keep_signal=False)
+            key = f"{load} {v:g} m/s, {label}"
+            out[key] = {k: r.get(k) for k in ("ptp_end", "ratio", "y_abs_max_end", "y_abs_max", "state", "status")}
+            print(f"  {key}: p-t-p {r['ptp_end'] * 1e3:.3f} mm, ratio {r['ratio']:.3f}, |y|max end "
+                  f"{r['y_abs_max_end'] * 1e3:.3f} mm, run {r['y_abs_max'] * 1e3:.2f} mm", flush=True)
+    geo.build_contact_table = original
+    _save("zone_split", out)
+    return out
+
+
+SEED003_TABLE2 = {  # seed 003 table 2 [m/s] (straight track and curves), §4 for the k_zy cases
+    "empty": 37.2, "loaded k_zy nominal": 30.8, "loaded k_zy 90 %": 36.8, "loaded k_zy 80 %": 136.1,
+    "empty R 1200": 45.2, "empty R 2000": 44.4, "empty R 3000": 44.4, "empty R 4000": 42.6, "empty R 6000": 40.1,
+    "loaded R 1200": 55.8, "loaded R 2000": 43.7, "loaded R 3000": 33.0, "loaded R 4000": 45.6, "loaded R 6000": 45.0,
+}
+
+
+def seed003_tables() -> None:
+    """Print the Markdown tables of docs/stability_seed003.md from results/s003/*.json (no simulation)."""
+    from railsim_cli.stability.criterion import READINGS
+
+    names = list(READINGS)
+    head = "| case | seed 003 | " + " | ".join(f"{n} ({READINGS[n] * 1e3:g} mm)" for n in names) + \
+        " | difference, flange_hunting | simulations | CPU [s] |"
+    for part in ("refresh", "sensitivity", "curves"):
+        path = S003 / f"{part}.json"
+        if not path.exists():
+            continue
+        data = json.loads(path.read_text())
+        print(f"\n{part}\n")
+        print(head)
+        print("| --- " * (len(names) + 5) + "|")
+        for key, res in data.items():
+            seed_key = key if key in SEED003_TABLE2 else ("empty" if part == "sensitivity" else None)
+            ref = SEED003_TABLE2.get(seed_key) if seed_key else None
+            cells = []
+            for n in names:
+                r = res["readings"].get(n)
+                if r is None:
+                    cells.append("")
+                    continue
+                tag = {"found": "", "above_cap": "≥ ", "below_min": "≤ "}[r["bound"]]
+                cells.append(f"{tag}{r['critical_speed']:.2f}" + (" (nm)" if r["non_monotonic"] else ""))
+            fh = res["readings"]["flange_hunting"]
+            diff = f"{100 * (fh['critical_speed'] / ref - 1):+.0f} %" if ref else ""
+            print(f"| {key} | {ref if ref else ''} | " + " | ".join(cells) +
+                  f" | {diff} | {res['simulations']} | {res['cpu_time']:.0f} |")
+
+
 def seed003_maps() -> None:
     """Redraw docs/figures/stability_eaos_{empty,loaded}_map.png and _loaded_kzy.png from results/s003."""
     from railsim_cli.stability.stability_map import plot_map
@@ -374,7 +481,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--validation", action="store_true", help="also run the seed comparisons (long)")
     ap.add_argument("--part", choices=["all", "eaos", "y25"], default="all", help="which comparisons")
     ap.add_argument("--no-bench", action="store_true", help="skip the timed search")
-    ap.add_argument("--seed003", choices=["refresh", "sensitivity", "curves", "contact", "table", "maps", "all"],
+    ap.add_argument("--seed003", choices=["refresh", "sensitivity", "curves", "contact", "table", "two_minima", "zone_split", "tables", "maps",
+                             "all"],
                     help="seed 003 Eaos runs of docs/stability_seed003.md (implies --no-bench)")
     ap.add_argument("--only", action="append", help="with --seed003: only cases whose name contains this")
     args = ap.parse_args(argv)

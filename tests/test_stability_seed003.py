@@ -95,3 +95,27 @@ def test_shared_search_equals_separate_searches_and_saves_simulations():
     assert res["simulations"] == len(calls) == len(set(calls))
     assert res["simulations"] <= n_separate - (len(READINGS) - 1) * 11
     assert [r["speed"] for r in res["runs"]] == sorted(set(calls))
+
+
+@pytest.mark.parametrize("speed", [10.0, 12.0, 30.0])
+def test_curve_transient_reads_its_decay_windows_on_the_arc(speed):
+    """On a curve the two end windows must lie on the arc with the whole wagon: at 10 m/s the plain
+    duration (20 m / v + 12 s) put the previous window on the clothoid (100-120 m < 110 m + 5.4 m),
+    where the quasi-static drift of y_ws1 reads as an oscillation."""
+    from railsim_cli.sim.scenario import load_scenario
+    from railsim_cli.stability.transient import (CURVE_LEAD_IN, CURVE_TRANSITION, leading_wheelset_offset,
+                                                 transient_scenario)
+
+    scen = load_scenario("stability_eaos_empty_straight")
+    st = dict(parse_settings(scen["stability"]), radius=2000.0)
+    run = transient_scenario(scen, st, speed)
+    offset = leading_wheelset_offset(run)                       # 4.5 + 0.9 m
+    assert offset == pytest.approx(5.4)
+    body_at_window_start = speed * (run["duration"] - 2 * st["window"])
+    assert body_at_window_start >= CURVE_LEAD_IN + CURVE_TRANSITION + offset - 1e-9
+    assert run["duration"] >= st["irregularity_position"] / speed + st["duration"] - 1e-9
+    arc = run["track"]["alignment"][2]
+    assert arc["type"] == "circular" and arc["length"] >= speed * run["duration"]
+    # straight track keeps the plain duration
+    plain = transient_scenario(scen, dict(st, radius=None), speed)
+    assert plain["duration"] == pytest.approx(st["irregularity_position"] / speed + st["duration"])

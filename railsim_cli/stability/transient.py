@@ -28,6 +28,9 @@ import numpy as np
 
 from railsim_cli.stability.settings import seed003_cant
 
+CURVE_LEAD_IN = 50.0      # m of straight track before the transition of a stability curve
+CURVE_TRANSITION = 60.0   # m, clothoid length (seed 003 names a transition curve, not its length)
+
 
 def curved_track(base_track: dict, radius: float, cant: float | None, length: float) -> dict:
     """A track mapping: straight 50 m, clothoid 60 m, right-hand arc of ``radius`` [m] over ``length`` [m].
@@ -39,8 +42,8 @@ def curved_track(base_track: dict, radius: float, cant: float | None, length: fl
     keep = {k: base_track[k] for k in ("gauge", "rail_profile", "rail_inclination", "wheel_rail_friction",
                                        "flexibility") if k in base_track}
     return {"name": f"curve_R{radius:.0f}", **keep, "start": 0.0,
-            "alignment": [{"type": "straight", "length": 50.0},
-                          {"type": "clothoid", "length": 60.0},
+            "alignment": [{"type": "straight", "length": CURVE_LEAD_IN},
+                          {"type": "clothoid", "length": CURVE_TRANSITION},
                           {"type": "circular", "radius": float(abs(radius)), "direction": "right",
                            "length": float(length), "cant": float(h)}],
             "defects": {}}
@@ -90,6 +93,12 @@ def transient_scenario(scenario: dict, settings: dict, speed: float, work_dir: P
     if method == "irregularity":
         t_exc = settings["irregularity_position"] / max(speed, 1e-6)
     scen["duration"] = float(t_exc + settings["duration"])
+    if settings.get("radius") is not None:
+        # the two decay windows must lie on the arc with the whole wagon (its rear wheelset past the
+        # end of the clothoid), or the quasi-static drift in the transition reads as an oscillation
+        arc_start = CURVE_LEAD_IN + CURVE_TRANSITION
+        need = (arc_start + leading_wheelset_offset(scen)) / max(speed, 1e-6) + 2.0 * settings["window"]
+        scen["duration"] = float(max(scen["duration"], need))
     scen["output_rate"] = float(settings["output_rate"])
     start = float(scen.get("start_position") or 0.0)
     travel = speed * scen["duration"] + 100.0
