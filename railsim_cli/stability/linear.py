@@ -323,7 +323,7 @@ def wagon_system(scenario: dict, speed: float | None = None, file: str | None = 
     from railsim_cli.units import parse_quantity
 
     v0 = float(parse_quantity(scenario.get("speed", 20.0), "speed", key_path="speed")) if speed is None else speed
-    scen = linear_scenario(scenario, max(v0, 1.0))
+    scen = linear_scenario(scenario, min(max(v0, 1.0), 100.0))  # build_model's range; set_speed goes beyond
     model = build_model(scen, file)
     if not model.static.get("converged", False):
         raise RailsimError("static equilibrium not found: no linearisation")
