@@ -41,7 +41,10 @@ def _value(text: str) -> float:
 
     parts = str(text).split()
     if len(parts) == 1:
-        return float(parts[0])
+        try:
+            return float(parts[0])
+        except ValueError:      # a named level (profile, linear)
+            return float("nan")
     unit = " ".join(parts[1:])
     kind = {"kN": "force", "N": "force", "N*s/m": "damping"}.get(unit)
     return float(parse_quantity(str(text), kind)) if kind else float(parts[0])
@@ -96,6 +99,14 @@ def friction_tables(results: Path) -> list[str]:
                 v = float(sel["critical_speed"].iloc[0]) if len(sel) and pd.notna(sel["critical_speed"].iloc[0]) else None
                 cells.append(f"{_fmt(v)} / {SEED000_FRICTION[load][chi][m]:g}")
             lines.append(f"| {chi:.3g} | " + " | ".join(cells) + " |")
+    for load in ("tare", "laden"):
+        hard = study_table(results, f"stability_seed000_friction_hard_{load}")
+        if hard is None:
+            continue
+        lines.append(f"\n{load}, hard impulse {float(hard['impulse_si'].iloc[0]) / 1e3:g} kN (chi 3.5e6), m/s\n")
+        lines.append("| μ_B | " + " | ".join(f"{m:g}" for m in hard["mu_B_si"]) + " |")
+        lines.append("| --- |" + " --- |" * len(hard))
+        lines.append("| critical speed | " + " | ".join(_fmt(v) for v in hard["critical_speed"]) + " |")
     prof = study_table(results, "stability_seed000_profile_tare")
     if prof is not None:
         lines.append("\ntare, profile contact S1002/60E1 (chi 3.5e6), m/s\n")
@@ -153,6 +164,12 @@ def friction_figure(results: Path, out: Path) -> Path | None:
                 sel = df[np.isclose(df["chi_si"], chi)].sort_values("mu_B_si")
                 ax.plot(sel["mu_B_si"], sel["critical_speed"], "o-", color=colour, label=f"railsim conical γ 0.2, χ {chi:.3g}")
                 drawn = True
+        hard = study_table(results, f"stability_seed000_friction_hard_{load}")
+        if hard is not None and hard["critical_speed"].notna().any():
+            hard = hard.sort_values("mu_B_si")
+            imp = float(hard["impulse_si"].iloc[0])
+            ax.plot(hard["mu_B_si"], hard["critical_speed"], "o:", color="C4",
+                    label=f"railsim conical, χ 3.5e6, impulse {imp / 1e3:g} kN (this model's limit)")
         if load == "tare":
             prof = study_table(results, "stability_seed000_profile_tare")
             if prof is not None:
