@@ -16,6 +16,13 @@ The run folder then holds:
   its responses are the study's other responses);
 * ``stability.json`` — every simulation of the search (speed, state, peak-to-peak, ...).
 
+With ``stability.method: linear`` the response is the LINEAR critical speed
+(:mod:`railsim_cli.stability.linear`: eigenvalues of the linearised equations, no transient
+run): the folder holds ``summary.json`` (``critical_speed`` [m/s] — the speed cap when
+``critical_speed_bound`` is ``above_cap``, as for the transient search —, the critical mode's
+frequency [Hz], family and wavelength [m], ``stability_jacobians``), ``linear.json`` (the sweep:
+largest real part and least-damped modes at every speed) and ``scenario.yaml``; no time series.
+
 Resume: the search is one run for the runner.  Its ``done`` marker is written after the
 whole search, so an interrupted search leaves no result and is redone from its start on
 resume (its partial simulations are lost, at most one search per worker); a finished search
@@ -41,6 +48,8 @@ def critical_speed_run(scenario: dict, out_dir: Path, *, scenario_file: str | No
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     settings = parse_settings(scenario.get("stability"), file=scenario_file)
+    if settings["method"] == "linear":
+        return _linear_run(scenario, settings, out_dir, scenario_file)
     if settings["method"] == "ramp":
         from railsim_cli.stability.ramp import ramp_down
 
@@ -67,6 +76,35 @@ def critical_speed_run(scenario: dict, out_dir: Path, *, scenario_file: str | No
     summary.update(critical_speed=v, critical_speed_bound=result["bound"],
                    critical_speed_bracket=result.get("bracket"), stability_simulations=result["simulations"] + 1,
                    stability_method=settings["method"], stability_wall_time=result["wall_time"])
+    summary = _jsonable(summary)
+    (out_dir / "summary.json").write_text(json.dumps(summary, indent=2), encoding="utf-8")
+    return summary
+
+
+def _linear_run(scenario: dict, settings: dict, out_dir: Path, scenario_file: str | None) -> dict[str, Any]:
+    """``stability.method: linear`` in a study: the linear critical speed and its mode into ``out_dir``."""
+    import yaml
+
+    from railsim_cli import MODEL_VERSION, __version__
+    from railsim_cli.sim.simulation import _jsonable
+    from railsim_cli.stability import linear as LN
+
+    system = LN.wagon_system(scenario, file=scenario_file)
+    res = LN.critical_speed(system, settings["speed_min"], settings["speed_max"],
+                            step=settings["linear_sweep_step"], tolerance=settings["linear_tolerance"],
+                            relative_step=settings["linear_relative_step"])
+    (out_dir / "linear.json").write_text(json.dumps(_jsonable({"settings": settings, **LN.jsonable_result(res)}),
+                                                    indent=2), encoding="utf-8")
+    (out_dir / "scenario.yaml").write_text(yaml.safe_dump(_jsonable(scenario), sort_keys=False), encoding="utf-8")
+    mode = res.get("critical_mode") or {}
+    v = res["critical_speed"] if res["critical_speed"] is not None else settings["speed_max"]
+    summary = {"status": "completed", "reason": "", "critical_speed": float(v),
+               "critical_speed_bound": res["bound"], "critical_speed_bracket": res.get("bracket"),
+               "critical_mode_frequency": mode.get("frequency"), "critical_mode_wavelength": mode.get("wavelength"),
+               "critical_mode_family": LN.mode_family(mode) if mode else None,
+               "stability_method": "linear", "stability_jacobians": res["jacobians"], "stability_simulations": 0,
+               "stability_wall_time": res["wall_time"], "railsim_version": __version__,
+               "model_version": MODEL_VERSION}
     summary = _jsonable(summary)
     (out_dir / "summary.json").write_text(json.dumps(summary, indent=2), encoding="utf-8")
     return summary
