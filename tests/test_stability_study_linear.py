@@ -58,3 +58,17 @@ def test_linear_critical_speed_as_a_study_response(tmp_path):
     assert speeds[0.10] > speeds[0.25] + 1.0
     again = run_study(load_study(data=data, base_dir=tmp_path), out, progress=False)
     assert again.ran == 0 and again.skipped == 2
+
+
+def test_linear_method_rejects_a_curve_radius(tmp_path):
+    """stability.radius builds the curve of the transient methods; the linear method (straight track only)
+    must refuse it rather than silently return the straight-track speed."""
+    from railsim_cli.errors import InputError
+    from railsim_cli.sim.scenario import load_scenario
+    from railsim_cli.stability.study import critical_speed_run
+
+    scen = load_scenario("stability_eaos_loaded_straight", ["contact.model=conical"])
+    scen["stability"] = {"method": "linear", "radius": 2000}
+    with pytest.raises(InputError, match="straight track only") as err:
+        critical_speed_run(scen, tmp_path / "run", scenario_file="study.yaml")
+    assert err.value.key_path == "stability.radius"

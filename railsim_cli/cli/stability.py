@@ -72,9 +72,11 @@ def stability(
         over.update(sweep_step=None, tolerance=None, linear_sweep_step=step, linear_tolerance=tolerance)
     settings = parse_settings(scen.get("stability"), file=str(scenario), **over)
     if settings["method"] == "linear":
-        if any(r not in (None, "straight", "none", "inf", "0") for r in (radius or [])):
+        if settings["radius"] is not None or any(r not in (None, "straight", "none", "inf", "0")
+                                                 for r in (radius or [])):
             raise InputError("the linear method runs on straight track only (a time-invariant linearisation)",
-                             key_path="--radius")
+                             file=str(scenario) if settings["radius"] is not None else None,
+                             key_path="stability.radius" if settings["radius"] is not None else "--radius")
         out_dir = out if out is not None else Path("results") / "stability" / str(scen.get("name", "scenario"))
         _linear(scen, settings, str(scenario), out_dir, plot, json_out)
         return

@@ -231,7 +231,7 @@ def critical_speed(system: LinearSystem, speed_min: float, speed_max: float, ste
     if not any(unstable):
         out.update(critical_speed=None, bound="above_cap", critical_mode=None, bracket=[speed_max, None])
     elif unstable[0]:
-        out.update(critical_speed=float(speed_min), bound="below_min", critical_mode=sweep[0]["modes"][0],
+        out.update(critical_speed=float(speed_min), bound="below_min", critical_mode=_least_damped(sweep[0]),
                    bracket=[None, speed_min])
     else:
         i = unstable.index(True)
@@ -253,10 +253,15 @@ def critical_speed(system: LinearSystem, speed_min: float, speed_max: float, ste
         count += 1
         a, b = rlo["max_real"], rhi["max_real"]
         vc = lo - a * (hi - lo) / (b - a) if b != a else lo
-        out.update(critical_speed=float(vc), bound="found", critical_mode=rhi["modes"][0], bracket=[lo, hi])
+        out.update(critical_speed=float(vc), bound="found", critical_mode=_least_damped(rhi), bracket=[lo, hi])
     out["jacobians"] = count
     out["wall_time"] = time.perf_counter() - t0
     return out
+
+
+def _least_damped(result: dict) -> dict | None:
+    """The non-trivial mode with the largest real part of one analysis (the one the criterion uses)."""
+    return next((m for m in result["modes"] if not m["trivial"]), None)
 
 
 # ----------------------------------------------------------------------------------------------

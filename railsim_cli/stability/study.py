@@ -21,7 +21,9 @@ With ``stability.method: linear`` the response is the LINEAR critical speed
 run): the folder holds ``summary.json`` (``critical_speed`` [m/s] — the speed cap when
 ``critical_speed_bound`` is ``above_cap``, as for the transient search —, the critical mode's
 frequency [Hz], family and wavelength [m], ``stability_jacobians``), ``linear.json`` (the sweep:
-largest real part and least-damped modes at every speed) and ``scenario.yaml``; no time series.
+largest real part and least-damped modes at every speed) and ``scenario.yaml``; no time series, so
+the study's other responses (max_yq, ...) stay empty for these runs.  ``stability.radius`` is an
+error with this method (straight track only).
 
 Resume: the search is one run for the runner.  Its ``done`` marker is written after the
 whole search, so an interrupted search leaves no result and is redone from its start on
@@ -87,8 +89,15 @@ def _linear_run(scenario: dict, settings: dict, out_dir: Path, scenario_file: st
 
     from railsim_cli import MODEL_VERSION, __version__
     from railsim_cli.sim.simulation import _jsonable
+    from railsim_cli.errors import InputError
     from railsim_cli.stability import linear as LN
 
+    if settings.get("radius") is not None:
+        # the transient methods build a curve from stability.radius; the linearisation needs a
+        # time-invariant RHS (straight track), so the setting would be silently ignored here
+        raise InputError("stability.method linear runs on straight track only: remove stability.radius "
+                         f"({settings['radius']:g} m) or use a transient method", file=scenario_file,
+                         key_path="stability.radius")
     system = LN.wagon_system(scenario, file=scenario_file)
     res = LN.critical_speed(system, settings["speed_min"], settings["speed_max"],
                             step=settings["linear_sweep_step"], tolerance=settings["linear_tolerance"],
