@@ -107,12 +107,22 @@ def friction_tables(results: Path) -> list[str]:
         lines.append("| μ_B | " + " | ".join(f"{m:g}" for m in hard["mu_B_si"]) + " |")
         lines.append("| --- |" + " --- |" * len(hard))
         lines.append("| critical speed | " + " | ".join(_fmt(v) for v in hard["critical_speed"]) + " |")
-    prof = study_table(results, "stability_seed000_profile_tare")
-    if prof is not None:
-        lines.append("\ntare, profile contact S1002/60E1 (chi 3.5e6), m/s\n")
+    for load in ("tare", "laden"):
+        prof = study_table(results, f"stability_seed000_profile_{load}")
+        if prof is None:
+            continue
+        lines.append(f"\n{load}, profile contact S1002/60E1 (chi 3.5e6), m/s\n")
         lines.append("| μ_B | " + " | ".join(f"{m:g}" for m in prof["mu_B_si"]) + " |")
         lines.append("| --- |" + " --- |" * len(prof))
         lines.append("| critical speed | " + " | ".join(_fmt(v) for v in prof["critical_speed"]) + " |")
+    share = study_table(results, "stability_seed000_friction_laden_share038")
+    if share is not None:
+        lines.append("\nladen, side bearers preloaded with 31 % of the LADEN body load (pivot share 0.38), m/s\n")
+        lines.append("| chi [N s/m] | " + " | ".join(f"μ_B {m:g}" for m in sorted(set(share["mu_B_si"]), reverse=True)) + " |")
+        lines.append("| --- |" + " --- |" * len(set(share["mu_B_si"])))
+        for chi in (3.5e6, 0.75e6):
+            sel = share[np.isclose(share["chi_si"], chi)].sort_values("mu_B_si", ascending=False)
+            lines.append(f"| {chi:.3g} | " + " | ".join(_fmt(v) for v in sel["critical_speed"]) + " |")
     return lines
 
 
@@ -170,9 +180,9 @@ def friction_figure(results: Path, out: Path) -> Path | None:
             imp = float(hard["impulse_si"].iloc[0])
             ax.plot(hard["mu_B_si"], hard["critical_speed"], "o:", color="C4",
                     label=f"railsim conical, χ 3.5e6, impulse {imp / 1e3:g} kN (this model's limit)")
-        if load == "tare":
-            prof = study_table(results, "stability_seed000_profile_tare")
-            if prof is not None:
+        prof = study_table(results, f"stability_seed000_profile_{load}")
+        if prof is not None and prof["critical_speed"].notna().any():
+            if True:
                 prof = prof.sort_values("mu_B_si")
                 ax.plot(prof["mu_B_si"], prof["critical_speed"], "^-", color="C2", label="railsim profile S1002/60E1, χ 3.5e6")
         ax.axhline(SEED000_LINEAR[load], color="grey", lw=0.8, ls=":", label="seed 000 eigenvalue (linear)")
@@ -201,7 +211,13 @@ def impulse_figure(results: Path, out: Path) -> Path | None:
         if df is None:
             continue
         df = df.sort_values("impulse_si")
-        ax.plot(df["impulse_si"] / 1e3, df["critical_speed"], "o-", color=colour, label=f"railsim {load} (conical γ 0.2, μ_B 0.4)")
+        ax.plot(df["impulse_si"] / 1e3, df["critical_speed"], "-", color=colour)
+        found = df["bound"] != "above_cap"
+        ax.plot(df["impulse_si"][found] / 1e3, df["critical_speed"][found], "o", color=colour,
+                label=f"railsim {load} (conical γ 0.2, μ_B 0.4, χ 3.5e6)")
+        if (~found).any():
+            ax.plot(df["impulse_si"][~found] / 1e3, df["critical_speed"][~found], "^", color=colour, mfc="none", ms=9,
+                    label=f"railsim {load}: stable up to the 80 m/s cap")
         ax.axvline(SEED000_IMPULSE_LIMIT[load] / 1e3, color=colour, ls=":", lw=1,
                    label=f"seed 000 limit, {load} ({SEED000_IMPULSE_LIMIT[load] / 1e3:g} kN)")
         drawn = True
@@ -227,21 +243,23 @@ def _ptp_last(t: np.ndarray, x: np.ndarray, window: float) -> float:
 def onset_summary(folders: list[Path], window: float = 2.0) -> list[str]:
     """Amplitudes in the last ``window`` s of `railsim simulate` outputs (time histories at the onset).
 
-    Peak-to-peak of wheelset 1 lateral, bogie 1 and body yaw, bogie-body relative yaw, side-bearer
-    friction force; the share of the last window in which side bearer 1L sticks (|slip| below
-    1 mm/s, if the slip column is a velocity) and the dominant frequency of y_ws1.
+    Peak-to-peak of wheelset 1 lateral, bogie 1 and body yaw, bogie 1 - body relative yaw, the
+    largest side-bearer 1L friction force and its mean normal force, the share of the window in
+    which side bearer 1L slides (the ``slip_sidebearer_1L`` flag), the energy the side bearers
+    dissipate in the window (``energy_sidebearer``), and the dominant frequency of y_ws1.
     """
     lines = ["| run | speed [m/s] | y_ws1 p-t-p [mm] | f y_ws1 [Hz] | yaw bogie1 p-t-p [mrad] | yaw body p-t-p [mrad] | "
-             "bogie1-body yaw p-t-p [mrad] | F side bearer 1L p-t-p [kN] | limit μN 1L [kN] |",
-             "| --- |" + " --- |" * 8]
+             "bogie1-body yaw p-t-p [mrad] | max F side bearer 1L [kN] | Q side bearer 1L [kN] | 1L sliding [%] | "
+             "E side bearers [J] | E Lenoir [J] |",
+             "| --- |" + " --- |" * 11]
     for folder in folders:
         ts = pd.read_parquet(folder / "timeseries.parquet")
         summ = json.loads((folder / "summary.json").read_text()) if (folder / "summary.json").is_file() else {}
-        scen = (folder / "scenario.yaml").read_text() if (folder / "scenario.yaml").is_file() else ""
         speed = float("nan")
-        for line in scen.splitlines():
-            if line.startswith("speed:"):
-                speed = float(line.split(":", 1)[1].split("#")[0])
+        if (folder / "scenario.yaml").is_file():
+            for line in (folder / "scenario.yaml").read_text().splitlines():
+                if line.startswith("speed:"):
+                    speed = float(line.split(":", 1)[1].split("#")[0])
         t = ts["t"].to_numpy()
         m = t >= t[-1] - window
         y = ts["y_ws1"].to_numpy()
@@ -252,11 +270,15 @@ def onset_summary(folders: list[Path], window: float = 2.0) -> list[str]:
             f = np.fft.rfftfreq(yy.size, d=float(np.median(np.diff(t))))
             freq = float(f[1:][np.argmax(spec[1:])])
         rel = ts["yaw_bogie1"].to_numpy() - ts["yaw_body"].to_numpy()
-        fsb = ts["friction_sidebearer_1L"].to_numpy() if "friction_sidebearer_1L" in ts else np.zeros_like(t)
+        fsb = np.abs(ts["friction_sidebearer_1L"].to_numpy()[m])
+        qsb = ts["Q_sidebearer_1L"].to_numpy()[m]
+        slide = 100.0 * float(np.mean(ts["slip_sidebearer_1L"].to_numpy()[m] > 0.5))
+        e_sb = np.ptp(ts["energy_sidebearer"].to_numpy()[m])
+        e_len = np.ptp(ts["energy_lenoir"].to_numpy()[m])
         lines.append(f"| {folder.name} ({summ.get('status', '?')}) | {speed:.1f} | {_ptp_last(t, y, window) * 1e3:.2f} | {freq:.2f} | "
                      f"{_ptp_last(t, ts['yaw_bogie1'].to_numpy(), window) * 1e3:.2f} | "
                      f"{_ptp_last(t, ts['yaw_body'].to_numpy(), window) * 1e3:.3f} | {_ptp_last(t, rel, window) * 1e3:.3f} | "
-                     f"{_ptp_last(t, fsb, window) / 1e3:.2f} | |")
+                     f"{fsb.max() / 1e3:.2f} | {qsb.mean() / 1e3:.1f} | {slide:.0f} | {e_sb:.1f} | {e_len:.1f} |")
     return lines
 
 
@@ -265,9 +287,10 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--results", type=Path, default=Path("results"))
     ap.add_argument("--figures", type=Path, default=Path("docs/figures"))
     ap.add_argument("--onset", type=Path, nargs="*", help="railsim simulate output folders to summarise")
+    ap.add_argument("--window", type=float, default=2.0, help="length [s] of the end window for --onset")
     args = ap.parse_args(argv)
     if args.onset:
-        print("\n".join(onset_summary(args.onset)))
+        print("\n".join(onset_summary(args.onset, args.window)))
         return
     print("\n".join(friction_tables(args.results) + other_tables(args.results) + cpu_summary(args.results)))
     args.figures.mkdir(parents=True, exist_ok=True)

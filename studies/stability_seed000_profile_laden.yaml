@@ -1,0 +1,32 @@
+# Seed 000 table 7's friction sweep (chi 3.5e6) with railsim's PROFILE contact instead of the conical
+# one: S1002 wheel on 60E1 1:40 rails, multi-point contact from the profiles, on the straight track's
+# moving track masses; Kalker-linear creep forces (creep_model: linear, the seed's contact theory), so
+# that the contact geometry (and the track flexibility that comes with the profile contact) is what
+# changes.  Otherwise the seed-000 set-up of configs/scenarios/stability_seed000_laden.yaml (no
+# side-bearer play, free pivot, continuous law, 100 kN impulse).  docs/stability_seed000.md.
+#   railsim doe run studies/stability_seed000_profile_laden.yaml --jobs 1
+name: stability_seed000_profile_laden
+description: >-
+  Seed 000 table 7 sweep (mu_B 0 / 0.05 / 0.1 / 0.3 / 0.4, chi 3.5e6) of the Y25 laden wagon with the
+  profile contact S1002/60E1 1:40 (Kalker linear creep) instead of the conical gamma 0.2.
+scenario: stability_seed000_laden       # configs/scenarios/stability_seed000_laden.yaml
+design:
+  type: grid
+  order: yates
+factors:
+  - key: mu_B
+    label: "friction coefficient, side bearers"
+    set: [vehicle.secondary.side_bearer_friction_coefficient]
+    kind: dimensionless
+    levels: [0, 0.05, 0.1, 0.3, 0.4]   # seed 000 table 7
+  - key: contact
+    label: "contact model (one level: the profile contact)"
+    set: [contact.model]
+    levels: [profile]
+  - key: creep
+    label: "creep force model of the profile contact (one level: Kalker linear)"
+    set: [contact.creep_model]
+    levels: [linear]
+responses: [critical_speed]
+run:
+  jobs: 1
