@@ -177,6 +177,7 @@ BUILTIN_MODULES = (
     "railsim_cli.validation.checks_track",
     "railsim_cli.validation.checks_turnout",
     "railsim_cli.validation.checks_post",
+    "railsim_cli.validation.checks_stability",
 )
 
 
