@@ -162,7 +162,7 @@ def cpu_summary(results: Path) -> list[str]:
 def friction_figure(results: Path, out: Path) -> Path | None:
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.6), sharey=True)
     drawn = False
     for ax, load, table in ((axes[0], "tare", 8), (axes[1], "laden", 7)):
         df = study_table(results, f"stability_seed000_friction_{load}")
@@ -185,11 +185,15 @@ def friction_figure(results: Path, out: Path) -> Path | None:
             if True:
                 prof = prof.sort_values("mu_B_si")
                 ax.plot(prof["mu_B_si"], prof["critical_speed"], "^-", color="C2", label="railsim profile S1002/60E1, χ 3.5e6")
+                low = prof["bound"] == "below_min"
+                if low.any():
+                    ax.plot(prof["mu_B_si"][low], prof["critical_speed"][low], "v", color="C2", ms=10, mfc="none",
+                            label="railsim profile: below the 15 m/s range")
         ax.axhline(SEED000_LINEAR[load], color="grey", lw=0.8, ls=":", label="seed 000 eigenvalue (linear)")
         ax.set_title(f"Y25 {load}")
         ax.set_xlabel("side-bearer friction coefficient μ_B")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
     axes[0].set_ylabel("critical speed [m/s]")
     if not drawn:
         plt.close(fig)
