@@ -240,6 +240,16 @@ def seed003(part: str, only: list[str] | None = None) -> None:
                 res = _multi(base, ov, rigid=rigid, speed_max=70.0, tolerance=0.5, **extra)
                 print(_line(key, res), flush=True)
                 _save("sensitivity", {key: res})
+    if part == "extra":
+        print("seed 003 extra: loaded wagon with b = 0.8 m (10-100 m/s every 5 m/s, bisection to 0.5 m/s)", flush=True)
+        for lab in ("nominal", "80 %"):
+            key = f"loaded k_zy {lab}, b 0.8 m"
+            if want(key):
+                res = _multi("stability_eaos_loaded_straight",
+                             [f"vehicle.primary.lateral_stiffness={K_ZY[lab]}",
+                              "vehicle.geometry.primary_lateral_semi_spacing=0.8 m"], tolerance=0.5)
+                print(_line(key, res), flush=True)
+                _save("extra", {key: res})
     if part in ("curves", "all"):
         print("seed 003 table 2 curves: 10-80 m/s every 5 m/s, bisection to 1 m/s", flush=True)
         for load in ("empty", "loaded"):
@@ -255,6 +265,8 @@ def seed003(part: str, only: list[str] | None = None) -> None:
         seed003_table_runs()
     if part == "tables":
         seed003_tables()
+    if part == "split_search":
+        seed003_split_search(only)
     if part == "two_minima":
         seed003_two_minima()
     if part == "zone_split":
@@ -379,6 +391,7 @@ def seed003_zone_split() -> dict:
 
     os.environ["RAILSIM_CACHE"] = "off"
     import railsim_cli.sim.contact.geometry as geo
+    import railsim_cli.sim.vehicle.wheel_rail as wheel_rail
     from railsim_cli.sim.scenario import load_scenario
     from railsim_cli.stability import parse_settings
     from railsim_cli.stability.transient import run_transient
@@ -389,6 +402,7 @@ def seed003_zone_split() -> dict:
     out: dict = {}
     for label, split in (("default split", None), ("tread split at -3 mm", -3e-3)):
         geo.build_contact_table = original if split is None else functools.partial(original, zone_split=split)
+        wheel_rail._MEMORY.clear()   # the in-process pair cache is keyed without the split as well
         for load, v in cases:
             scen = load_scenario(SCEN / f"stability_eaos_{load}_straight.yaml")
             st = parse_settings(scen.get("stability"))
@@ -398,6 +412,7 @@ def seed003_zone_split() -> dict:
             print(f"  {key}: p-t-p {r['ptp_end'] * 1e3:.3f} mm, ratio {r['ratio']:.3f}, |y|max end "
                   f"{r['y_abs_max_end'] * 1e3:.3f} mm, run {r['y_abs_max'] * 1e3:.2f} mm", flush=True)
     geo.build_contact_table = original
+    wheel_rail._MEMORY.clear()
     _save("zone_split", out)
     return out
 
@@ -416,7 +431,7 @@ def seed003_tables() -> None:
     names = list(READINGS)
     head = "| case | seed 003 | " + " | ".join(f"{n} ({READINGS[n] * 1e3:g} mm)" for n in names) + \
         " | difference, flange_hunting | simulations | CPU [s] |"
-    for part in ("refresh", "sensitivity", "curves"):
+    for part in ("refresh", "sensitivity", "extra", "split_search", "curves"):
         path = S003 / f"{part}.json"
         if not path.exists():
             continue
@@ -425,7 +440,7 @@ def seed003_tables() -> None:
         print(head)
         print("| --- " * (len(names) + 5) + "|")
         for key, res in data.items():
-            seed_key = key if key in SEED003_TABLE2 else ("empty" if part == "sensitivity" else None)
+            seed_key = key if key in SEED003_TABLE2 else ("empty" if part == "sensitivity" else key.split(",")[0])
             ref = SEED003_TABLE2.get(seed_key) if seed_key else None
             cells = []
             for n in names:
@@ -439,6 +454,38 @@ def seed003_tables() -> None:
             diff = f"{100 * (fh['critical_speed'] / ref - 1):+.0f} %" if ref else ""
             print(f"| {key} | {ref if ref else ''} | " + " | ".join(cells) +
                   f" | {diff} | {res['simulations']} | {res['cpu_time']:.0f} |")
+
+
+def seed003_split_search(only: list[str] | None = None) -> dict:
+    """Item 2b: critical-speed searches with the two-point tread (zone split at wheel y = -3 mm, see
+    :func:`seed003_zone_split`); the flange contact of a flanging wheel is then wrong (its tread point
+    shares the flange zone), so only the onset from near-centred running is meaningful."""
+    import functools
+
+    os.environ["RAILSIM_CACHE"] = "off"
+    import railsim_cli.sim.contact.geometry as geo
+    import railsim_cli.sim.vehicle.wheel_rail as wheel_rail
+
+    original = geo.build_contact_table
+    geo.build_contact_table = functools.partial(original, zone_split=-3e-3)
+    wheel_rail._MEMORY.clear()
+    out = {}
+    cases = {"empty, tread split": ("stability_eaos_empty_straight", []),
+             "loaded k_zy nominal, tread split": ("stability_eaos_loaded_straight", []),
+             "loaded k_zy 80 %, tread split": ("stability_eaos_loaded_straight",
+                                               [f"vehicle.primary.lateral_stiffness={K_ZY['80 %']}"])}
+    try:
+        for key, (name, ov) in cases.items():
+            if only and not any(o in key for o in only):
+                continue
+            res = _multi(name, ov, tolerance=0.5)
+            print(_line(key, res), flush=True)
+            _save("split_search", {key: res})
+            out[key] = res
+    finally:
+        geo.build_contact_table = original
+        wheel_rail._MEMORY.clear()
+    return out
 
 
 def seed003_maps() -> None:
@@ -464,7 +511,7 @@ def seed003_maps() -> None:
                 cr[f"R = {radius} m"] = crit(curves[ck])
         plot_map(rr, FIG / f"stability_eaos_{load}_map.png", critical=cr,
                  title=f"Eaos {load} (seed 003 parameters), S1002/60E1 1:40, flexible track, 6 mm irregularity; "
-                       f"dashed: critical speed, 4 mm reading")
+                       f"dashed: critical speed, flange_hunting reading (9.7 mm)")
     rr, cr = [], {}
     for lab, k in K_ZY.items():
         key = f"loaded k_zy {lab}"
@@ -472,7 +519,7 @@ def seed003_maps() -> None:
         rr += rows(refresh[key], label)
         cr[label] = crit(refresh[key])
     plot_map(rr, FIG / "stability_eaos_loaded_kzy.png", critical=cr,
-             title="Eaos loaded, straight track: lateral primary stiffness (dashed: 4 mm reading)")
+             title="Eaos loaded, straight track: lateral primary stiffness k_zy (dashed: critical speed, flange_hunting reading)")
     print(f"maps written to {FIG}")
 
 
@@ -481,7 +528,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--validation", action="store_true", help="also run the seed comparisons (long)")
     ap.add_argument("--part", choices=["all", "eaos", "y25"], default="all", help="which comparisons")
     ap.add_argument("--no-bench", action="store_true", help="skip the timed search")
-    ap.add_argument("--seed003", choices=["refresh", "sensitivity", "curves", "contact", "table", "two_minima", "zone_split", "tables", "maps",
+    ap.add_argument("--seed003", choices=["refresh", "sensitivity", "extra", "curves", "contact", "table", "two_minima", "zone_split", "split_search", "tables", "maps",
                              "all"],
                     help="seed 003 Eaos runs of docs/stability_seed003.md (implies --no-bench)")
     ap.add_argument("--only", action="append", help="with --seed003: only cases whose name contains this")

@@ -39,8 +39,9 @@ READINGS: dict[str, float] = {
     "large_cycle": 4.0e-3,
     # flange-to-flange hunting: a cycle touching the flange root on both sides, 2 x 4.86 mm, the
     # lateral displacement of the tread -> flange-root contact jump of S1002/60E1 1:40 at
-    # 1435/1360 mm (docs/contact.md); settled runs are either <= 4.0 mm or >= 13.8 mm peak-to-peak
-    # (docs/stability_seed003.md), so the reading does not sit on a branch of solutions
+    # 1435/1360 mm (docs/contact.md); straight-track runs end <= 4.0 mm or >= 13.5 mm peak-to-peak
+    # except for 7-9 mm cycles within 0.8 m/s of the hunting onset (docs/stability_seed003.md), so
+    # the reading does not sit on the small cycle's branch
     "flange_hunting": 9.7e-3,
 }
 
