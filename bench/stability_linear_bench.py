@@ -3,6 +3,8 @@
     .venv/bin/python bench/stability_linear_bench.py            # time of one Jacobian and of one search
     .venv/bin/python bench/stability_linear_bench.py --study    # + the studies: tables (markdown) and
                                                                 #   docs/figures/stability_linear_*.png
+    .venv/bin/python bench/stability_linear_bench.py --start-transient   # only the start-state transient
+                                                                # of the 190 m turnout runs (docs §6)
 
 One process, one core (the Jacobian is a Python loop over numba RHS calls).  The study's records go
 to results/stability_linear/study.json (git-ignored).
@@ -215,11 +217,110 @@ def study() -> None:
     print(f"\nrecords: {OUT / 'study.json'}")
 
 
+START_SCENARIOS = ("y25_tare_turnout190_40kmh", "y25_laden_turnout190_40kmh")
+
+
+def start_transient(names=START_SCENARIOS) -> None:
+    """The transient caused by the start state of a run (``prepare_track_run``'s ``extend_state``: the
+    rail masses at their static deflection, the bodies lowered by it, not an exact equilibrium of the
+    coupled system).  For each scenario: the residual force on the rail masses at t = 0, the shift to
+    the exact equilibrium (Newton steps on the run's own RHS, friction states frozen), and the run
+    as ``railsim simulate`` does it against the same run started from that equilibrium: the largest
+    |ΔQ|, |ΔY| of the eight wheels over 0-0.5 s and over the run, when |ΔQ| falls below 1 N, and the
+    post-processed responses of both."""
+    from railsim_cli.paths import configs_dir
+    from railsim_cli.sim.core import vehicle_layout as L
+    from railsim_cli.sim.core.integrator_rk4 import eval_rhs
+    from railsim_cli.sim.simulation import _timeseries_frame, post_options, post_process, simulate_model
+    from railsim_cli.sim.track.run_setup import prepare_track_run
+    from railsim_cli.sim.vehicle.model import build_model, initial_state, static_wheel_loads
+
+    class _Start:
+        """A track run whose start state is the given one (the support values still written into p)."""
+
+        def __init__(self, tr, state):
+            self.tr, self.state = tr, state
+            self.tab, self.grid, self.rig = tr.tab, tr.grid, tr.rig
+
+        def extend_state(self, x, p):
+            self.tr.extend_state(x, p)
+            return self.state.copy()
+
+    wheels = [f"{i}{side}" for i in range(1, 5) for side in "LR"]
+    print("\n## start transient (extend_state) in turnout runs\n")
+    print("| scenario | Q0 [kN] | rail-mass residual at t=0 [N] | equilibrium shift [µm] | max abs ΔQ, ΔY 0-0.5 s [N] "
+          "| ΔQ < 1 N after [ms] | ΔQ > 1 N again at | max abs ΔQ, ΔY 0.5 s-end [N] | max Y/Q (wheel, s) as run / from equilibrium "
+          "| Y/Q p99.85 | ΔQ/Q0 max |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for name in names:
+        file = str(configs_dir() / "scenarios" / f"{name}.yaml")
+        scen = load_scenario(file)
+        model = build_model(scen, file)
+        x, fs = initial_state(model, scen)
+        tr = prepare_track_run(model, scen, file)
+        xe = tr.extend_state(x.copy(), model.p)
+        p, n = model.p, xe.size
+        wk = np.zeros(L.WK_SIZE)
+
+        def fun(xx, p=p, n=n, tr=tr, fs=fs, model=model, wk=wk):
+            xd = np.zeros(n)
+            eval_rhs(0.0, xx, p, fs.copy(), model.track, model.track_s0, model.track_ds, tr.tab, tr.grid, tr.rig,
+                     xd, wk)
+            return xd
+
+        m_z = p[L.P_TM_SUPPORT + 4]
+        rails = [L.N_STATE + L.TM_SIZE * k + 3 for k in range(8)]
+        res0 = float(np.max(np.abs(fun(xe)[rails])) * m_z)
+        xr = xe.copy()
+        scale = LN.wagon_state_scale(n)
+        for _ in range(4):
+            jac = LN.jacobian(fun, xr, LN.RELATIVE_STEP * scale)
+            keep = np.setdiff1d(np.arange(n), LN.held_states(jac))
+            xr[keep] += np.linalg.lstsq(jac[np.ix_(keep, keep)], -fun(xr)[keep], rcond=None)[0]
+        res1 = float(np.max(np.abs(fun(xr)[rails])) * m_z)
+        shift = float(np.max(np.abs((xr - xe)[: L.N_DOF]))) * 1e6
+        static_q = static_wheel_loads(model)
+        opts = post_options(scen, model, file)
+        out = {}
+        for label in ("as run", "equilibrium"):
+            mdl = build_model(scen, file)
+            x1, fs1 = initial_state(mdl, scen)
+            trk = prepare_track_run(mdl, scen, file)
+            res = simulate_model(mdl, x1, fs1, trk if label == "as run" else _Start(trk, xr))
+            ts = _timeseries_frame(res["out"])
+            out[label] = (ts, post_process(ts, mdl.output_rate, static_q, opts))
+        (a, pa), (b, pb) = out["as run"], out["equilibrium"]
+        t = a["t"].to_numpy()
+        dq = np.max([np.abs(a[f"Q_{w}"].to_numpy() - b[f"Q_{w}"].to_numpy()) for w in wheels], axis=0)
+        dy = np.max([np.abs(a[f"Y_{w}"].to_numpy() - b[f"Y_{w}"].to_numpy()) for w in wheels], axis=0)
+        early = t <= 0.5
+        # settled: |ΔQ| < 1 N for the next 0.1 s; apart: the first sample after that with |ΔQ| > 1 N
+        hold = max(1, int(round(0.1 / (t[1] - t[0]))))
+        small = dq < 1.0
+        ok = np.flatnonzero([small[i:i + hold].all() for i in range(t.size - hold)])
+        i_settle = int(ok[0]) if ok.size else t.size - 1
+        settle = 1e3 * float(t[i_settle])
+        later = np.flatnonzero(~small[i_settle:])
+        apart = (f"{t[i_settle + later[0]]:.2f} s, s = {a['s'].to_numpy()[i_settle + later[0]]:.1f} m" if later.size
+                 else "never")
+        q0 = float(np.mean(list(static_q.values())))
+        print(f"| {name} | {q0 / 1e3:.2f} | {res0:.1f} (after Newton {res1:.1e}) | {shift:.3g} | "
+              f"{dq[early].max():.1f}, {dy[early].max():.2f} | {settle:.0f} | {apart} | {dq[~early].max():.2f}, {dy[~early].max():.2f} | "
+              f"{pa['yq_max']:.6f} ({pa['max_yq_wheel']}, {pa['max_yq_s']:.2f} m) / {pb['yq_max']:.6f} "
+              f"({pb['max_yq_wheel']}, {pb['max_yq_s']:.2f} m) | {pa['yq_p9985']:.6f} / {pb['yq_p9985']:.6f} | "
+              f"{pa['dq_max']:.6f} / {pb['dq_max']:.6f} |")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--study", action="store_true", help="run the parameter studies (about 10 min)")
     ap.add_argument("--secondary", action="store_true", help="the secondary-damping scan (about 2 min)")
+    ap.add_argument("--start-transient", action="store_true",
+                    help="only the start-state transient of the 190 m turnout runs (tare, laden; about 30 s)")
     args = ap.parse_args()
+    if args.start_transient:
+        start_transient()
+        return
     timing()
     if args.study:
         study()
