@@ -1,14 +1,15 @@
 # Seed 000 table 8's friction sweep (chi 3.5e6) with railsim's PROFILE contact instead of the conical
 # one: S1002 wheel on 60E1 1:40 rails, multi-point contact from the profiles, on the straight track's
-# moving track masses; Kalker-linear creep forces (creep_model: linear, the seed's contact theory), so
-# that the contact geometry (and the track flexibility that comes with the profile contact) is what
-# changes.  Otherwise the seed-000 set-up of configs/scenarios/stability_seed000_tare.yaml (no
+# moving track masses; creep forces by Kalker's linear theory (creep_model: linear, the seed's contact
+# theory; railsim's profile option is NOT saturated at mu N) and by Polach's method (saturating, as the
+# conical option's Kalker-linear law with the Shen-Hedrick-Elkins saturation is), so that the contact
+# geometry (and the track flexibility that comes with the profile contact) is what changes.  Otherwise the seed-000 set-up of configs/scenarios/stability_seed000_tare.yaml (no
 # side-bearer play, free pivot, continuous law, 25 kN impulse).  docs/stability_seed000.md.
 #   railsim doe run studies/stability_seed000_profile_tare.yaml --jobs 1
 name: stability_seed000_profile_tare
 description: >-
   Seed 000 table 8 sweep (mu_B 0 / 0.05 / 0.1 / 0.3 / 0.4, chi 3.5e6) of the Y25 tare wagon with the
-  profile contact S1002/60E1 1:40 (Kalker linear creep) instead of the conical gamma 0.2.
+  profile contact S1002/60E1 1:40 (Kalker linear or Polach creep) instead of the conical gamma 0.2.
 scenario: stability_seed000_tare       # configs/scenarios/stability_seed000_tare.yaml
 design:
   type: grid
@@ -24,9 +25,9 @@ factors:
     set: [contact.model]
     levels: [profile]
   - key: creep
-    label: "creep force model of the profile contact (one level: Kalker linear)"
+    label: "creep force model of the profile contact: Kalker linear (unsaturated) and Polach (saturating at mu N)"
     set: [contact.creep_model]
-    levels: [linear]
+    levels: [linear, polach]            # railsim's profile-contact creep options (configs/profiles/contact.yaml)
 responses: [critical_speed]
 run:
   jobs: 1

@@ -111,10 +111,16 @@ def friction_tables(results: Path) -> list[str]:
         prof = study_table(results, f"stability_seed000_profile_{load}")
         if prof is None:
             continue
+        creeps = list(dict.fromkeys(prof["creep_value"])) if "creep_value" in prof else ["linear"]
+        mus = sorted(set(prof["mu_B_si"]))
         lines.append(f"\n{load}, profile contact S1002/60E1 (chi 3.5e6), m/s\n")
-        lines.append("| μ_B | " + " | ".join(f"{m:g}" for m in prof["mu_B_si"]) + " |")
-        lines.append("| --- |" + " --- |" * len(prof))
-        lines.append("| critical speed | " + " | ".join(_fmt(v) for v in prof["critical_speed"]) + " |")
+        lines.append("| creep model | " + " | ".join(f"μ_B {m:g}" for m in mus) + " |")
+        lines.append("| --- |" + " --- |" * len(mus))
+        for creep in creeps:
+            sel = prof[prof["creep_value"] == creep].sort_values("mu_B_si") if "creep_value" in prof else prof
+            lines.append(f"| {creep} | " + " | ".join(
+                ("< " if b == "below_min" else "> " if b == "above_cap" else "") + _fmt(v)
+                for v, b in zip(sel["critical_speed"], sel["bound"])) + " |")
     share = study_table(results, "stability_seed000_friction_laden_share038")
     if share is not None:
         lines.append("\nladen, side bearers preloaded with 31 % of the LADEN body load (pivot share 0.38), m/s\n")
@@ -182,13 +188,16 @@ def friction_figure(results: Path, out: Path) -> Path | None:
                     label=f"railsim conical, χ 3.5e6, impulse {imp / 1e3:g} kN (this model's limit)")
         prof = study_table(results, f"stability_seed000_profile_{load}")
         if prof is not None and prof["critical_speed"].notna().any():
-            if True:
-                prof = prof.sort_values("mu_B_si")
-                ax.plot(prof["mu_B_si"], prof["critical_speed"], "^-", color="C2", label="railsim profile S1002/60E1, χ 3.5e6")
-                low = prof["bound"] == "below_min"
+            for creep, colour in (("linear", "C2"), ("polach", "C5")):
+                sel = prof[prof["creep_value"] == creep].sort_values("mu_B_si") if "creep_value" in prof else prof
+                if not sel["critical_speed"].notna().any():
+                    continue
+                ax.plot(sel["mu_B_si"], sel["critical_speed"], "^-", color=colour,
+                        label=f"railsim profile S1002/60E1, {creep} creep, χ 3.5e6")
+                low = sel["bound"] == "below_min"
                 if low.any():
-                    ax.plot(prof["mu_B_si"][low], prof["critical_speed"][low], "v", color="C2", ms=10, mfc="none",
-                            label="railsim profile: below the 15 m/s range")
+                    ax.plot(sel["mu_B_si"][low], sel["critical_speed"][low], "v", color=colour, ms=10, mfc="none",
+                            label=f"railsim profile ({creep}): below the 15 m/s range")
         ax.axhline(SEED000_LINEAR[load], color="grey", lw=0.8, ls=":", label="seed 000 eigenvalue (linear)")
         ax.set_title(f"Y25 {load}")
         ax.set_xlabel("side-bearer friction coefficient μ_B")
