@@ -29,6 +29,8 @@ SHIPPED = [
     "doe2",
     "derailment_limit",
 ]
+#: issue 11: seed 000's running-stability studies (critical_speed response; docs/stability_seed000.md)
+STABILITY = sorted(p.stem for p in STUDIES.glob("stability_seed000_*.yaml"))
 DOE1 = [s for s in SHIPPED if s.startswith("doe1_")]
 GRAVITY = 9.81
 
@@ -39,11 +41,12 @@ def studies():
 
 
 def test_every_shipped_study_is_listed():
-    """CONVENTIONS.md names these files; nothing shipped is left out of these tests."""
-    assert sorted(p.stem for p in STUDIES.glob("*.yaml")) == sorted(SHIPPED)
+    """CONVENTIONS.md names these files, plus issue 11's stability studies; nothing shipped is left out."""
+    assert len(STABILITY) == 9
+    assert sorted(p.stem for p in STUDIES.glob("*.yaml")) == sorted(SHIPPED + STABILITY)
 
 
-@pytest.mark.parametrize("name", SHIPPED)
+@pytest.mark.parametrize("name", SHIPPED + STABILITY)
 def test_dry_run_validates(name):
     from railsim_cli.cli.app import app
 
