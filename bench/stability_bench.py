@@ -8,19 +8,21 @@ The default run times one full search (coarse sweep 10-100 m/s every 5 m/s, bise
 (profile S1002/60E1) contact, in this process with one numba thread; the first simulation
 includes loading (or compiling) numba's cache and is reported separately.
 
-``--validation`` also runs (several minutes on a busy machine; results printed as a Markdown
-table and written to ``results/stability_validation.json``, figures to ``docs/figures/``):
-Eaos empty / loaded / loaded with k_zy at 80 % on straight track (seed 003 table 2, fig. 6) with
-the scenario's criterion and with the large-amplitude (4 mm peak-to-peak) one, the Eaos empty
-stability map on straight track and 2000 / 6000 m curves (seed 003 fig. 4), and the Y25 tare
-wagon with friction dampers: side-bearer friction 0.1 / 0.3 / 0.5 and lateral impulse 5 … 100 kN
-(seed 000 tables 7-8, fig. 11).
+``--validation`` also runs (several minutes on a busy machine; results written to
+``results/stability_validation_<part>.json``): the seed 003 Eaos runs (``--seed003 refresh``,
+``curves``, ``maps`` below) and the Y25 tare wagon with friction dampers: side-bearer friction
+0.1 / 0.3 / 0.5 and lateral impulse 5 … 100 kN (seed 000 tables 7-8, fig. 11).
 
-``--seed003 PART`` (PART: refresh | sensitivity | curves | maps | all) runs the seed 003 Eaos
-comparison of docs/stability_seed003.md with three named readings of "unstable" sharing one set
-of simulations per case (``railsim_cli.stability.search.critical_speeds``,
-``railsim_cli.stability.criterion.READINGS``); every part writes ``results/s003/<part>.json``;
-``maps`` only redraws the three figures from the stored records (no simulation).
+``--seed003 PART`` runs the seed 003 Eaos comparison of docs/stability_seed003.md with the named
+readings of "unstable" sharing one set of simulations per case
+(``railsim_cli.stability.search.critical_speeds``, ``railsim_cli.stability.criterion.READINGS``);
+every part writes ``results/s003/<part>.json``.  Parts: ``refresh`` (straight track, empty /
+loaded / loaded at 90 and 80 % k_zy), ``sensitivity`` (empty wagon, model choices), ``extra``
+(loaded wagon, model choices and b 0.8 m), ``curves`` (seed 003 table 2), ``contact`` (Δr and γe
+against Manchester benchmark A-2.2), ``table`` (finer run table), ``two_minima`` (the two tread
+minima of the gap), ``zone_split`` and ``split_search`` (two-point tread experiment), ``tables``
+(Markdown tables from the stored results), ``maps`` (the three figures from the stored records, no
+simulation), ``all`` (refresh, sensitivity, curves, maps).
 """
 
 from __future__ import annotations
@@ -113,37 +115,12 @@ def validation(part: str = "all") -> dict:
 
 
 def _eaos(case, results, k80) -> None:
-    from railsim_cli.sim.scenario import load_scenario
-    from railsim_cli.stability import parse_settings
-    from railsim_cli.stability.stability_map import plot_map, stability_map
-
-    print("seed 003 Eaos, straight track, single lateral irregularity:")
-    for tol, tag in ((None, ""), (4e-3, " 4mm")):
-        case(f"eaos empty{tag}", "stability_eaos_empty_straight", amplitude_tolerance=tol)
-        case(f"eaos loaded{tag}", "stability_eaos_loaded_straight", amplitude_tolerance=tol)
-        case(f"eaos loaded kzy 80%{tag}", "stability_eaos_loaded_straight", k80, amplitude_tolerance=tol)
-
-    print("seed 003 fig. 4 style maps (Eaos empty / loaded; straight, R 2000 m, R 6000 m):")
-    speeds = [10, 15, 20, 25, 30, 35, 40, 45, 50, 60, 70, 80]
-    for load in ("empty", "loaded"):
-        scen = load_scenario(SCEN / f"stability_eaos_{load}_straight.yaml")
-        st = parse_settings(scen.get("stability"))
-        mp = stability_map(scen, st, speeds, [None, 2000.0, 6000.0])
-        results[f"map {load}"] = mp
-        plot_map(mp, FIG / f"stability_eaos_{load}_map.png",
-                 title=f"Eaos {load} (seed 003 parameters), S1002/60E1, single lateral irregularity 6 mm")
-
-    print("seed 003 fig. 6 style: loaded, k_zy nominal / 90 % / 80 %, straight track:")
-    fig6 = []
-    for label, kzy in (("k_zy 5560 kN/m (nominal)", "5560 kN/m"), ("k_zy 5000 kN/m (90 %)", "5000 kN/m"),
-                       ("k_zy 4450 kN/m (80 %)", "4450 kN/m")):
-        scen = load_scenario(SCEN / "stability_eaos_loaded_straight.yaml", [f"vehicle.primary.lateral_stiffness={kzy}"])
-        st = parse_settings(scen.get("stability"))
-        for rec in stability_map(scen, st, speeds + [90, 100], [None]):
-            rec["label"] = label
-            fig6.append(rec)
-    results["fig6"] = fig6
-    plot_map(fig6, FIG / "stability_eaos_loaded_kzy.png", title="Eaos loaded, straight track: lateral primary stiffness")
+    """The seed 003 Eaos part of --validation: the runs of docs/stability_seed003.md (straight track
+    with the four named readings, seed 003 table 2 curves) and its three map figures."""
+    seed003("refresh")
+    seed003("curves")
+    seed003_maps()
+    results["seed003"] = {part: json.loads((S003 / f"{part}.json").read_text()) for part in ("refresh", "curves")}
 
 
 def _y25(case) -> None:
@@ -248,6 +225,16 @@ def seed003(part: str, only: list[str] | None = None) -> None:
                 res = _multi("stability_eaos_loaded_straight",
                              [f"vehicle.primary.lateral_stiffness={K_ZY[lab]}",
                               "vehicle.geometry.primary_lateral_semi_spacing=0.8 m"], tolerance=0.5)
+                print(_line(key, res), flush=True)
+                _save("extra", {key: res})
+        print("seed 003 extra: loaded wagon, model choices (10-70 m/s every 5 m/s, bisection to 0.5 m/s)", flush=True)
+        cases = {"loaded, rigid track": ([], True, {}),
+                 "loaded, creep fastsim": (["contact.creep_model=fastsim"], False, {}),
+                 "loaded, irregularity 3 mm": ([], False, {"irregularity_amplitude": 3e-3}),
+                 "loaded, irregularity 9 mm": ([], False, {"irregularity_amplitude": 9e-3})}
+        for key, (ov, rigid, extra) in cases.items():
+            if want(key):
+                res = _multi("stability_eaos_loaded_straight", ov, rigid=rigid, speed_max=70.0, tolerance=0.5, **extra)
                 print(_line(key, res), flush=True)
                 _save("extra", {key: res})
     if part in ("curves", "all"):
@@ -440,7 +427,7 @@ def seed003_tables() -> None:
         print(head)
         print("| --- " * (len(names) + 5) + "|")
         for key, res in data.items():
-            seed_key = key if key in SEED003_TABLE2 else ("empty" if part == "sensitivity" else key.split(",")[0])
+            seed_key = key if key in SEED003_TABLE2 else ("empty" if part == "sensitivity" else ("loaded k_zy nominal" if key.startswith("loaded,") else key.split(",")[0]))
             ref = SEED003_TABLE2.get(seed_key) if seed_key else None
             cells = []
             for n in names:
