@@ -119,3 +119,11 @@ def test_curve_transient_reads_its_decay_windows_on_the_arc(speed):
     # straight track keeps the plain duration
     plain = transient_scenario(scen, dict(st, radius=None), speed)
     assert plain["duration"] == pytest.approx(st["irregularity_position"] / speed + st["duration"])
+
+
+@pytest.mark.parametrize("load", ["empty", "loaded"])
+def test_shipped_eaos_scenarios_use_the_flange_hunting_reading(load):
+    from railsim_cli.sim.scenario import load_scenario
+
+    st = parse_settings(load_scenario(f"stability_eaos_{load}_straight")["stability"])
+    assert st["amplitude_tolerance"] == pytest.approx(READINGS["flange_hunting"])

@@ -20,5 +20,9 @@ stability:
   tolerance: 0.25 m/s
   duration: 12 s                   # simulated after the disturbance at each speed
   window: 2 s
-  amplitude_tolerance: 0.5 mm
+  # reading of "unstable": railsim_cli.stability.criterion.READINGS['flange_hunting'] (flange root
+  # touched on both sides, 2 x 4.86 mm), the reading to compare with seed 003's v_n; 0.5 mm
+  # ('any_cycle') would report the small-amplitude cycle of the one-point tread contact
+  # (docs/stability_seed003.md)
+  amplitude_tolerance: 9.7 mm
   decay_ratio: 0.8
