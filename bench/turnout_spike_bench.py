@@ -15,6 +15,19 @@ filtered at 20 Hz as in the summary).  ``--detail``: the contact of the spiking 
 largest spike, from the run's own states: per zone (tread, flange) normal force, contact angle, wheel/rail
 contact positions, penetration, rail label (stock/switch), table validity of the four cell corners in both
 switch-panel sections, the s-blending weight, and the rail-mass state.
+
+Measured 2026-12-13 (model as of 51d5085; ~1-5 s per run on one core):
+- all four shifts, at the step rate, carry spikes of 620-690 kN on 1L at s 12.4-12.5 m (the 500 Hz output
+  catches them in some runs only); 1L spends 316-324 ms above 1.5 Q0 and 27-41 ms in the air at every time
+  step 2e-4 ... 2.5e-5 s, largest spike 584-687 kN: Δt-independent, not 1/Δt;
+- 1L chatters from s = 2.0 m (switch blade) to 20 m (closure curve): no tread point, the flange-zone point
+  swings q 3.37-3.75 mm at 200-300 Hz across the ONE q-cell (3.62-3.72 mm at zero roll) where that zone's
+  lowest gap minimum hops from the flange root (29.8 deg, y_wheel -32.6 mm) to the flank (69.9 deg, -38.4 mm);
+  in that cell the chord slope of the gap is 1.07 while tan(angle) goes 0.57 -> 2.73 (elsewhere they agree
+  within 3 %); all cell corners valid in both panel sections, label constant: not the s-blending, not a
+  stock/switch jump, not a table edge;
+- contact.normal_damping=4e5 or 4x track damping: no contact loss, +/-1 nm runs identical, max (Y/Q)2m
+  0.668/0.654/0.656 at 2e-4/1e-4/5e-5 s; flange_friction 0.1 removes the chatter; 3x rail mass does not.
 """
 
 from __future__ import annotations
@@ -146,6 +159,11 @@ def run_once(args, shift_nm: float, dt: float | None, label: str = "") -> None:
     qcols = np.array([out[:, L.OUT_INDEX[f"Q_{w}"]] for w in WHEELS])
     ratio = qcols / q0[:, None]
     iw, it = np.unravel_index(np.argmax(qcols), qcols.shape)
+    if args.window:  # the largest Q of a wheelset position in [a, b] (s of each wheel's wheelset)
+        offs = np.array([model.p[L.P_SOFF + 3] - model.p[L.P_SOFF + 3 + i // 2] for i in range(8)])
+        s_w = out[None, :, 1] - offs[:, None]
+        masked = np.where((s_w >= args.window[0]) & (s_w <= args.window[1]), qcols, -np.inf)
+        iw, it = np.unravel_index(np.argmax(masked), masked.shape)
     dt = model.time_step
     t_spike = 1e3 * dt * float(np.sum(ratio[iw] > 1.5))
     t_air = 1e3 * dt * float(np.sum(ratio[iw] < 0.01))
@@ -155,7 +173,8 @@ def run_once(args, shift_nm: float, dt: float | None, label: str = "") -> None:
           f"{resp['yq_max']:.3f} ({resp['max_yq_wheel']}, {resp['max_yq_s']:.2f} m) | {resp['dq_max']:.3f} | "
           f"{wall:.0f} s |", flush=True)
     if args.bins:
-        bins(out, model, iw, q0[iw])
+        for wb in ([WHEELS.index(w) for w in args.wheel] if args.wheel else [iw]):
+            bins(out, model, wb, q0[wb])
     if args.detail:
         detail(args, model, tr, out, x_start, fs_start, iw, it, q0)
 
@@ -226,6 +245,8 @@ def main() -> None:
     ap.add_argument("--scenario", default=SCENARIO, help="bundled scenario name")
     ap.add_argument("--detail", action="store_true", help="per-point contact around the largest spike")
     ap.add_argument("--bins", action="store_true", help="the spiking wheel's contact along s")
+    ap.add_argument("--wheel", nargs="*", default=[], help="wheels for --bins (default: the spiking one)")
+    ap.add_argument("--window", type=float, nargs=2, default=None, help="s range [m] of the spike to detail")
     ap.add_argument("--before", type=int, default=30)
     ap.add_argument("--after", type=int, default=20)
     ap.add_argument("--label", default="")
