@@ -184,3 +184,28 @@ def test_unknown_scenario_section_still_rejected():
     with pytest.raises(InputError) as exc:
         resolve_scenario({"vehicle": "y25_tare", "stabilty": {}})
     assert "stability" in str(exc.value)
+
+
+def test_named_reading_sets_the_amplitude_tolerance():
+    """stability.reading names criterion.READINGS; an unknown name suggests the nearest, both keys clash."""
+    from railsim_cli.errors import InputError
+    from railsim_cli.stability.criterion import READINGS
+
+    st = parse_settings({"reading": "flange_hunting"})
+    assert st["amplitude_tolerance"] == READINGS["flange_hunting"] and st["reading"] == "flange_hunting"
+    assert parse_settings({"reading": "seed003_onset"})["amplitude_tolerance"] == pytest.approx(1e-3)
+    with pytest.raises(InputError, match="flange_hunting"):
+        parse_settings({"reading": "flange_huntin"})
+    with pytest.raises(InputError, match="not both"):
+        parse_settings({"reading": "any_cycle", "amplitude_tolerance": "1 mm"})
+    # the command line's --reading replaces the scenario's tolerance (an override, not a clash)
+    assert parse_settings({}, reading="large_cycle")["amplitude_tolerance"] == pytest.approx(4e-3)
+
+
+def test_cli_rejects_an_unknown_reading():
+    from typer.testing import CliRunner
+
+    from railsim_cli.cli.app import app
+
+    res = CliRunner().invoke(app, ["stability", "stability_eaos_empty_straight", "--reading", "any_cycles"])
+    assert res.exit_code == 2 and "any_cycle" in res.output

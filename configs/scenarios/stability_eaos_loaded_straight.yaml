@@ -26,5 +26,5 @@ stability:
   # touched on both sides, 2 x 4.86 mm), the reading to compare with seed 003's v_n; 0.5 mm
   # ('any_cycle') would report the small-amplitude cycle of the one-point tread contact
   # (docs/stability_seed003.md)
-  amplitude_tolerance: 9.7 mm
+  reading: flange_hunting          # = amplitude_tolerance 9.7 mm
   decay_ratio: 0.8

@@ -31,6 +31,11 @@ def stability(
                                       "scenario's track). Curves turn right with the cant of seed 003 table 1."),
     ] = None,
     force: Annotated[Optional[str], typer.Option("--impulse", help="Lateral impulse force ('25 kN'; impulse and ramp).")] = None,
+    reading: Annotated[
+        Optional[str],
+        typer.Option("--reading", help="What counts as unstable: any_cycle (0.5 mm p-t-p), seed003_onset (1 mm), "
+                                       "large_cycle (4 mm), flange_hunting (9.7 mm); default: the scenario's."),
+    ] = None,
     set_: Annotated[
         Optional[list[str]], typer.Option("--set", help="Override a scenario key: key.path=value (repeatable)."),
     ] = None,
@@ -64,6 +69,9 @@ def stability(
     if stab_sets:
         scen["stability"] = section
     over: dict = {"method": method, "sweep_step": step, "tolerance": tolerance, "impulse_force": force}
+    if reading is not None:  # the command line's reading replaces the scenario's amplitude tolerance
+        scen["stability"] = {k: v for k, v in (scen.get("stability") or {}).items() if k != "amplitude_tolerance"}
+        over["reading"] = reading
     if speed_range is not None:
         over["speed_min"] = parse_quantity(speed_range[0], "speed", key_path="--speed-range")
         over["speed_max"] = parse_quantity(speed_range[1], "speed", key_path="--speed-range")

@@ -38,6 +38,9 @@ STABILITY_DEFAULTS: dict[str, Any] = {
     # decay criterion on y_ws1 (criterion.classify)
     "window": 2.0,                  # s, length of the end windows compared
     "amplitude_tolerance": 0.5e-3,  # m: peak-to-peak below this at the end = the oscillation died out
+    # a named reading of "unstable" (criterion.READINGS: any_cycle 0.5 mm, seed003_onset 1 mm,
+    # large_cycle 4 mm, flange_hunting 9.7 mm) that sets amplitude_tolerance; None = use that key
+    "reading": None,
     "decay_ratio": 0.8,             # end / previous window peak-to-peak below this = still decaying
     # track
     "radius": None,                 # m, None = straight; else a right-hand curve of this radius
@@ -93,6 +96,18 @@ def parse_settings(section: dict | None, file: str | None = None, **overrides: A
             out[key] = float(parse_quantity(value, _KINDS[key], key_path=f"stability.{key}", file=file))
         else:
             out[key] = value
+    if out["reading"] is not None:
+        from railsim_cli.stability.criterion import READINGS
+
+        if "amplitude_tolerance" in (section or {}) or overrides.get("amplitude_tolerance") is not None:
+            raise InputError("give either reading or amplitude_tolerance, not both (a reading names an "
+                             "amplitude tolerance)", file=file, key_path="stability.reading")
+        name = str(out["reading"])
+        if name not in READINGS:
+            raise InputError(unknown_key_message(name, READINGS, "stability reading"), file=file,
+                             key_path="stability.reading")
+        out["reading"] = name
+        out["amplitude_tolerance"] = READINGS[name]
     if out["method"] not in METHODS:
         raise InputError(unknown_key_message(str(out["method"]), METHODS, "stability method"), file=file,
                          key_path="stability.method")
