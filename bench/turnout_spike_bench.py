@@ -28,6 +28,12 @@ Measured 2026-12-13 (model as of 51d5085; ~1-5 s per run on one core):
   stock/switch jump, not a table edge;
 - contact.normal_damping=4e5 or 4x track damping: no contact loss, +/-1 nm runs identical, max (Y/Q)2m
   0.668/0.654/0.656 at 2e-4/1e-4/5e-5 s; flange_friction 0.1 removes the chatter; 3x rail mass does not.
+- root cause: one point per zone, and the flange zone holds two gap minima (root and flank). Where the lower
+  one changes, the zone's point hops, the normal turns by 40 deg, and pen = dz*cos(angle) drops x2.5. A private
+  prototype with 3 zones (tread / root / flank, split at y_wheel -35.5 mm), each zone's point = that zone's
+  minimum including its boundary (so no validity step), gave: laden 0.642 at 2e-4/1e-4/5e-5 s, identical for
+  +/-1 nm, 1 ms over 1.5 Q0. Tare 0.710 (0.712 now). Left over: one spike at the panel end s = 5.925 m (K_H
+  steps x3.6 from the last section to the plain table; 269/486/494 kN at 2e-4/1e-4/5e-5 s).
 """
 
 from __future__ import annotations
