@@ -7,6 +7,6 @@ different models under one run id.
 """
 
 __version__ = "0.1.0"
-MODEL_VERSION = "0.2"
+MODEL_VERSION = "0.3"  # 0.3: contact tables with 4 zones (outer/inner tread, flange root, flank): no point hop within a zone
 
 __all__ = ["__version__", "MODEL_VERSION"]

@@ -13,6 +13,8 @@ from railsim_cli.sim.contact.kalker import _asymptotes, kalker_coefficients, kal
 from railsim_cli.sim.contact.wheelset import WheelsetOnTrack, wheelset_on_track
 from railsim_cli.sim.core import contact_kernel as ck
 from railsim_cli.sim.core import contact_table as ct
+
+NT = ct.N_TREAD_ZONES  # zones below NT are tread zones
 from railsim_cli.sim.core.contact_creep import fastsim, kalker_linear, polach
 from railsim_cli.sim.profiles import Profile, combine_rails, rail_head
 
@@ -237,25 +239,25 @@ def test_elastic_two_point_contact_range(s1002_60e1):
         res = s1002_60e1.elastic(float(y), 50e3)
         points, result = res["L"]
         assert result[ck.R_Q] == pytest.approx(50e3, rel=1e-6)
-        if points[0, ck.P_ACTIVE] and points[1, ck.P_ACTIVE] and min(points[:, ck.P_N]) > 0:
+        if points[:NT, ck.P_N].sum() > 0 and points[NT:, ck.P_N].sum() > 0:
             two.append(float(y))
     assert two, "no two-point contact found"
     # the rigid jump: the first displacement whose rigid point lies in the flange zone
     ys = np.arange(0.004, 0.0075, 0.00001)
-    jump = next(y for y in ys if s1002_60e1.rigid(float(y))["L"][0] == 1)
+    jump = next(y for y in ys if s1002_60e1.rigid(float(y))["L"][0] >= NT)
     assert two[0] < jump < two[-1]
     assert two[0] == pytest.approx(0.0045, abs=2e-4) and two[-1] == pytest.approx(0.0053, abs=2e-4)
     # the load moves from the tread to the flange root across the range
     first = s1002_60e1.elastic(two[0], 50e3)["L"][0]
     last = s1002_60e1.elastic(two[-1], 50e3)["L"][0]
-    assert first[0, ck.P_N] > first[1, ck.P_N] and last[1, ck.P_N] > last[0, ck.P_N]
+    assert first[:NT, ck.P_N].sum() > first[NT:, ck.P_N].sum() and last[NT:, ck.P_N].sum() > last[:NT, ck.P_N].sum()
 
 
 def test_kernel_signs_and_mirror(s1002_60e1):
     t = s1002_60e1.left
     q = s1002_60e1.q_nominal("L") + 0.0068  # flange contact
     zone, cell = t.rigid(q, 0.0)
-    assert zone == 1
+    assert zone >= NT
     approach = cell[ct.F_GAP] + 1e-4
     out = {}
     for side in (1.0, -1.0):
@@ -279,10 +281,11 @@ def test_flange_climb_y_over_q_reaches_nadal(s1002_60e1):
     t = s1002_60e1.left
     q = s1002_60e1.q_nominal("L") + 0.0075
     zone, cell = t.rigid(q, 0.0)
-    assert zone == 1 and math.degrees(cell[ct.F_ANGLE]) > 68
-    tread = t.point(0, q, 0.0)
+    assert zone >= NT and math.degrees(cell[ct.F_ANGLE]) > 68
     approach = cell[ct.F_GAP] + 2e-5
-    assert tread is None or approach < tread[ct.F_GAP]  # tread unloaded
+    for z in range(ct.N_ZONES):
+        other = t.point(z, q, 0.0)
+        assert z == zone or other is None or approach < other[ct.F_GAP]  # only the flank loaded
     V = 10.0
     mu = 0.36
     r = cell[ct.F_RADIUS]
@@ -294,7 +297,7 @@ def test_flange_climb_y_over_q_reaches_nadal(s1002_60e1):
                          V / r - V / t.nominal_radius, mu, mu, 0, 1.0, 1.0, 0.0, t.shear_modulus,
                          t.nominal_radius, p, res)
         ratios.append(res[ck.R_Y] / res[ck.R_Q])
-        beta = p[1, ck.P_ANGLE]
+        beta = p[zone, ck.P_ANGLE]
     nadal = (math.tan(beta) - mu) / (1 + mu * math.tan(beta))
     # Y/Q falls towards Nadal's limit as the lateral creep force saturates; the flange's spin
     # (sin(beta)/r0 ≈ 2 /m) keeps a few per cent of the friction out of the lateral direction

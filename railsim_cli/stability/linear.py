@@ -481,7 +481,7 @@ def single_wheelset_system(*, speed: float, lateral_stiffness: float = 0.0, yaw_
     from railsim_cli.sim.core import vehicle_wheelset as K
     from railsim_cli.sim.core import wr_conical as W
     from railsim_cli.sim.core.contact_kernel import N_POINT, R_Q
-    from railsim_cli.sim.core.contact_table import N_FIELDS
+    from railsim_cli.sim.core.contact_table import N_FIELDS, N_ZONES
     from railsim_cli.sim.vehicle.single_wheelset import SPIN_MODES, _equilibrium, build_params
 
     p, tab, grid, rig, _pair = build_params(speed=speed, **params)
@@ -496,11 +496,11 @@ def single_wheelset_system(*, speed: float, lateral_stiffness: float = 0.0, yaw_
     row = np.zeros(L.T_NCOL)
     x0, rec = _equilibrium(np.zeros(K.N_X), p, wp, tab, grid, rig, row)
     recs = np.zeros((2, L.NOUT))
-    pts = np.zeros((2, N_POINT))
+    pts = np.zeros((N_ZONES, N_POINT))
     tmp = np.zeros(8)
     st = np.zeros(8)
     gen = np.zeros(5)
-    loc = np.zeros((2, 2, 2, N_FIELDS))
+    loc = np.zeros((N_ZONES, 2, 2, N_FIELDS))
     loc_grid = np.zeros(6)
     cell = np.zeros(N_FIELDS)
 

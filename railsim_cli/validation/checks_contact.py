@@ -331,7 +331,7 @@ def nadal_kernel():
     t = ws.left
     q = ws.q_nominal("L") + 0.0075
     zone, cell = t.rigid(q, 0.0)
-    if zone != 1:
+    if zone < ct.N_TREAD_ZONES:
         raise RuntimeError("no flange contact at y = 7.5 mm")
     approach = cell[ct.F_GAP] + 2e-5
     speed, mu, yaw = 10.0, 0.36, 0.1
@@ -356,11 +356,12 @@ def elastic_two_point():
     two = []
     for y in np.arange(0.004, 0.0075, 0.0001):
         points, _ = ws.elastic(float(y), 50e3)["L"]
-        if points[0, ck.P_ACTIVE] and points[1, ck.P_ACTIVE] and min(points[:, ck.P_N]) > 0:
+        nt = ck.N_TREAD_ZONES
+        if points[:nt, ck.P_N].sum() > 0 and points[nt:, ck.P_N].sum() > 0:
             two.append(float(y))
     if not two:
         raise RuntimeError("no two-point contact found")
-    jump = next(float(y) for y in np.arange(0.004, 0.0075, 0.00001) if ws.rigid(float(y))["L"][0] == 1)
+    jump = next(float(y) for y in np.arange(0.004, 0.0075, 0.00001) if ws.rigid(float(y))["L"][0] >= ck.N_TREAD_ZONES)
     return within(jump * 1e3, two[0] * 1e3, two[-1] * 1e3, unit="mm",
                   source="two-point range of the elastic solution must contain the rigid jump",
                   detail=f"two-point contact for y = {two[0] * 1e3:.2f}…{two[-1] * 1e3:.2f} mm")

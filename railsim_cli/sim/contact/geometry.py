@@ -63,12 +63,15 @@ class ContactTable:
     Attributes
     ----------
     data:
-        ``float64[2, n_roll, n_q, N_FIELDS]`` (field indices in
+        ``float64[N_ZONES, n_roll, n_q, N_FIELDS]`` (field indices in
         :mod:`railsim_cli.sim.core.contact_table`).
     grid:
         ``float64[6] = [q_min, q_step, n_q, roll_min, roll_step, n_roll]``.
     zone_split:
-        Wheel coordinate [m] between the flange zone (below) and the tread zone.
+        Wheel coordinate [m] between the flange zones (below) and the tread zones.
+    zone_splits:
+        The ``N_ZONES − 1`` zone boundaries [m], decreasing (outer/inner tread,
+        tread/flange root, root/flank); ``−inf`` or a repeated value: an empty zone.
     nominal_radius:
         ``r0`` [m].
     shear_modulus:
@@ -85,6 +88,7 @@ class ContactTable:
     poisson_ratio: float
     shear_modulus: float
     build_time: float = 0.0
+    zone_splits: tuple = ()
     meta: dict = field(default_factory=dict)
 
     @property
@@ -170,6 +174,44 @@ def nominal_offset(
     return (0.5 * flange_back - fb_y) - (0.5 * gauge - gp)
 
 
+#: a jump of the rigid contact point on the wheel larger than this [m] separates two zones
+ZONE_JUMP = 3e-3
+#: tread/flange split [m] when the rigid point never jumps by more than ``ZONE_JUMP``
+DEFAULT_ZONE_SPLIT = -0.020
+
+
+def zone_splits_from_rigid(y_wheel: np.ndarray, threshold: float = ZONE_JUMP) -> np.ndarray:
+    """Zone boundaries [m] from the rigid contact point's wheel coordinate along q.
+
+    ``y_wheel``: wheel coordinate [m] of the rigid (lowest-gap) point at increasing q,
+    zero roll.  Each jump larger than ``threshold`` is a place where two gap minima swap
+    being the lowest; a boundary at the jump's middle gives each minimum its own zone.
+    With three or more such jumps the three largest, in order from the field side, split
+    outer/inner tread, tread/flange root and root/flank (S1002 on 60E1 1:40 and 1:30, the
+    hollow-worn S1002: tread centre or hollow, tread→root, root→flank; docs/contact.md).  With
+    fewer, the largest is the tread/flange split (``DEFAULT_ZONE_SPLIT`` without one) and a
+    second one splits the tread or the flange by its side; zones without a jump stay empty.
+    Returns ``N_ZONES − 1`` decreasing values (``[tread, tread/flange, root/flank]``).
+    """
+    yw = np.asarray(y_wheel, dtype=float)
+    jumps = np.abs(np.diff(yw))
+    mids = 0.5 * (yw[:-1] + yw[1:])
+    order = [i for i in np.argsort(-jumps) if jumps[i] > threshold][: ct.N_ZONES - 1]
+    if not order:
+        return np.array([DEFAULT_ZONE_SPLIT, DEFAULT_ZONE_SPLIT, -np.inf])
+    if len(order) == ct.N_ZONES - 1:
+        return np.sort(mids[order])[::-1].copy()
+    main = float(mids[order[0]])
+    tread, flank = main, -np.inf
+    if len(order) == 2:
+        other = float(mids[order[1]])
+        if other > main:
+            tread = other
+        else:
+            flank = other
+    return np.array([tread, main, flank])
+
+
 def build_contact_table(
     wheel: Profile,
     rail: Profile,
@@ -203,9 +245,9 @@ def build_contact_table(
     profile_step:
         Uniform resampling of both profiles [m].
     zone_split:
-        Wheel coordinate [m] separating flange and tread zones; default: the middle
-        of the largest jump of the rigid contact point on the wheel at zero roll
-        (−20 mm if there is no jump larger than 3 mm).
+        Zone boundaries on the wheel [m]: ``None`` (default) from the jumps of the rigid
+        contact point (:func:`zone_splits_from_rigid`); a sequence of ``N_ZONES − 1``
+        decreasing wheel coordinates; or one number, the tread/flange split alone.
     youngs_modulus, poisson_ratio:
         Elastic constants of wheel and rail steel [Pa, –].
 
@@ -238,30 +280,33 @@ def build_contact_table(
     q_grid = q_range[0] + q_step * np.arange(nq)
     roll_grid = roll_range[0] + roll_step * np.arange(nr)
 
-    def scan(roll: float, split: float) -> np.ndarray:
+    def scan(roll: float, splits: np.ndarray) -> np.ndarray:
         c, s = math.cos(roll), math.sin(roll)
         yw = c * ws["y"] - s * ws["z"]
         zw = s * ws["y"] + c * ws["z"]
-        out = np.zeros((nq, 2, 4))
-        ct.scan_gaps(rs["y"], rs["z"], yw, zw, ws["y"], q_grid, split, out)
+        out = np.zeros((nq, ct.N_ZONES, 4))
+        ct.scan_gaps(rs["y"], rs["z"], yw, zw, ws["y"], q_grid, np.asarray(splits, dtype=float), out)
         return out
 
     if zone_split is None:
-        single = scan(0.0, -np.inf)  # everything in the tread zone: the rigid point
+        # the rigid point at zero roll (one zone: the lowest gap)
+        single = scan(0.0, np.full(ct.N_ZONES - 1, -np.inf))
         ok = single[:, 0, 0] > 0.5
-        yw = single[ok, 0, 3]
-        jumps = np.abs(np.diff(yw))
-        if jumps.size and jumps.max() > 3e-3:
-            i = int(np.argmax(jumps))
-            zone_split = 0.5 * (yw[i] + yw[i + 1])
-        else:
-            zone_split = -0.020
-    data = np.zeros((2, nr, nq, ct.N_FIELDS))
+        splits = zone_splits_from_rigid(single[ok, 0, 3])
+    elif np.ndim(zone_split) == 0:
+        # one tread/flange split (model 0.2 layout): zones 1 and 3 empty
+        zs = float(zone_split)
+        splits = np.array([zs, zs, -np.inf])
+    else:
+        splits = np.asarray(zone_split, dtype=float)
+        if splits.shape != (ct.N_ZONES - 1,) or np.any(np.diff(splits) > 0):
+            raise InputError(f"zone_split: need {ct.N_ZONES - 1} decreasing wheel coordinates, got {zone_split!r}")
+    data = np.zeros((ct.N_ZONES, nr, nq, ct.N_FIELDS))
     E_star = contact_modulus(youngs_modulus, poisson_ratio)
     G = shear_modulus(youngs_modulus, poisson_ratio)
     for ir, roll in enumerate(roll_grid):
-        res = scan(float(roll), float(zone_split))
-        for zone in range(2):
+        res = scan(float(roll), splits)
+        for zone in range(ct.N_ZONES):
             valid = res[:, zone, 0] > 0.5
             yr = res[:, zone, 1]
             gap = res[:, zone, 2]
@@ -308,7 +353,8 @@ def build_contact_table(
         rail=rail,
         data=np.ascontiguousarray(data),
         grid=grid,
-        zone_split=float(zone_split),
+        zone_split=float(splits[ct.N_TREAD_ZONES - 1]),
+        zone_splits=tuple(float(v) for v in splits),
         nominal_radius=nominal_radius,
         youngs_modulus=youngs_modulus,
         poisson_ratio=poisson_ratio,

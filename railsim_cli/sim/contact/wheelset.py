@@ -33,7 +33,8 @@ from railsim_cli.sim.core import contact_kernel as ck
 from railsim_cli.sim.core import contact_table as ct
 from railsim_cli.sim.profiles.profile import LABELS
 
-ZONES = ("tread", "flange")
+#: CSV name of each table zone (contact_table.N_ZONES: outer/inner tread, flange root/flank)
+ZONES = ("tread",) * ct.N_TREAD_ZONES + ("flange",) * (ct.N_ZONES - ct.N_TREAD_ZONES)
 
 
 @dataclass
@@ -120,9 +121,9 @@ class WheelsetOnTrack:
                 )
             return result[ck.R_Q] - wheel_load
 
-        # lowest gap of the two zones: first touch
+        # lowest gap of the zones: first touch
         first = math.inf
-        for zone in range(2):
+        for zone in range(ct.N_ZONES):
             cell = table.point(zone, q, roll)
             if cell is not None:
                 first = min(first, cell[ct.F_GAP])
@@ -174,7 +175,7 @@ class WheelsetOnTrack:
                 res = self.elastic(y, wheel_load)
                 for side in ("L", "R"):
                     points, _ = res[side]
-                    for zone in range(2):
+                    for zone in range(ct.N_ZONES):
                         p = points[zone]
                         if p[ck.P_ACTIVE] < 0.5:
                             continue

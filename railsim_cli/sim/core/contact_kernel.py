@@ -129,6 +129,8 @@ from railsim_cli.sim.core.contact_table import (  # noqa: E402
     F_Y_RAIL,
     F_VALID,
     F_Y_WHEEL,
+    N_TREAD_ZONES,
+    N_ZONES,
 )
 
 # point columns
@@ -217,7 +219,7 @@ def wheel_contact(
     """Contact forces of one wheel (see the module docstring for every argument)."""
     for k in range(N_RESULT):
         result[k] = 0.0
-    for z in range(2):
+    for z in range(N_ZONES):
         for k in range(N_POINT):
             points[z, k] = 0.0
     # grid position (shared by both zones)
@@ -246,7 +248,7 @@ def wheel_contact(
     tan_yaw = sy / cy
     v_inv = 1.0 / speed if speed > 1e-6 else 0.0
     status = 0
-    for zone in range(2):
+    for zone in range(N_ZONES):
         # corners without a point in this zone are left out (weights renormalised); the zone has
         # no point where they carry more than 3/4 of the weight
         v00 = w00 * tab[zone, ir, iq, F_VALID]
@@ -309,7 +311,7 @@ def wheel_contact(
         xi_x = vpx * v_inv
         xi_y = (vpy * ty + vpz * tz) * v_inv
         phi = (wy * ny + wz * nz) * v_inv
-        mu = mu_tread if zone == 0 else mu_flange
+        mu = mu_tread if zone < N_TREAD_ZONES else mu_flange
         G = shear_modulus
         if model == MODEL_FASTSIM:
             fx, ft = fastsim(N, mu, a, b, G, c11, c22, c23, xi_x, xi_y, phi, 16, 16)
@@ -389,4 +391,4 @@ def wheel_inputs(side, y_ws, z_ws, roll_ws, y_rail, z_rail, roll_rail, rail_orig
 
 def new_outputs() -> tuple[np.ndarray, np.ndarray]:
     """Preallocated ``(points, result)`` arrays for :func:`wheel_contact`."""
-    return np.zeros((2, N_POINT)), np.zeros(N_RESULT)
+    return np.zeros((N_ZONES, N_POINT)), np.zeros(N_RESULT)

@@ -3,8 +3,13 @@
 Plain float64 SI arrays.  See :mod:`railsim_cli.sim.contact.geometry` for the table
 layout and frames, and :mod:`railsim_cli.sim.core.contact_kernel` for the force kernel.
 
-Table ``tab[zone, i_roll, i_q, field]`` (zone 0 tread, 1 flange), grid
-``grid = [q_min, q_step, n_q, roll_min, roll_step, n_roll]``.
+Table ``tab[zone, i_roll, i_q, field]``, grid
+``grid = [q_min, q_step, n_q, roll_min, roll_step, n_roll]``.  ``N_ZONES`` zones along the
+wheel, from the field side: 0 outer tread, 1 inner tread, 2 flange root, 3 flank (zones
+``< N_TREAD_ZONES`` are tread, the others flange); a zone may be empty.  One contact point
+per zone: where two gap minima of one profile pair come within a Hertz approach of each
+other (S1002/60E1: tread centre, flange root/flank), each has its own zone, so the force
+does not hop between them (model 0.3, docs/contact.md).
 """
 
 from __future__ import annotations
@@ -33,19 +38,32 @@ F_CURV_RAIL = 14  # lateral curvature of the rail profile [1/m], convex positive
 F_Z_RAIL = 15  # height of the point on the rail, rail profile frame [m]
 N_FIELDS = 16
 
+#: zones of a table: outer tread | inner tread | flange root | flank (see the module docstring)
+N_ZONES = 4
+#: zones ``0 … N_TREAD_ZONES − 1`` are tread zones (tread friction), the others flange zones
+N_TREAD_ZONES = 2
+
 
 @njit(cache=True)
-def scan_gaps(y_rail, z_rail, y_wheel, z_wheel, yw_orig, q_grid, split, out):
-    """For each lateral offset q: the lowest interior local minimum of the vertical gap per zone.
+def scan_gaps(y_rail, z_rail, y_wheel, z_wheel, yw_orig, q_grid, splits, out):
+    """For each lateral offset q: the lowest gap of each zone, its boundary included.
 
     ``y_rail, z_rail``: uniform rail grid.  ``y_wheel, z_wheel``: the (rolled) wheel
     points, increasing ``y_wheel``; ``yw_orig`` the un-rolled wheel coordinate of each.
-    The wheel is shifted by ``q`` (its origin at ``y = q``).  Points with wheel
-    coordinate below ``split`` belong to the flange zone (1), the others to the tread
-    zone (0).  ``out[i_q, zone, :] = (valid, y, gap, yw)`` with a parabolic refinement.
+    The wheel is shifted by ``q`` (its origin at ``y = q``).  ``splits[k]`` (decreasing,
+    ``N_ZONES − 1`` wheel coordinates [m], ``−inf`` or equal values for empty zones):
+    a point with wheel coordinate ``w`` is in zone ``#{k: w < splits[k]}``.
+    ``out[i_q, zone, :] = (valid, y, gap, yw)``.
+
+    A zone's point is the lowest gap of its samples (profile ends excluded), so the gap of
+    a zone is continuous in q even where its lowest minimum moves.  A minimum on a zone
+    boundary is dropped when the gap keeps falling across the boundary and the
+    neighbouring zone's point is the sample just across (the neighbour holds that place:
+    no load counted twice).  Parabolic refinement only for interior local minima.
     """
     n = y_rail.size
     nw = y_wheel.size
+    nz = out.shape[1]
     inv = np.empty(nw - 1)
     for j in range(nw - 1):
         inv[j] = 1.0 / (y_wheel[j + 1] - y_wheel[j])
@@ -53,6 +71,8 @@ def scan_gaps(y_rail, z_rail, y_wheel, z_wheel, yw_orig, q_grid, split, out):
     ywo = np.empty(n)
     zon = np.empty(n, dtype=np.int64)
     h = y_rail[1] - y_rail[0]
+    bests = np.empty(nz)
+    ibs = np.empty(nz, dtype=np.int64)
     for iq in range(q_grid.size):
         q = q_grid[iq]
         j = 0
@@ -68,33 +88,43 @@ def scan_gaps(y_rail, z_rail, y_wheel, z_wheel, yw_orig, q_grid, split, out):
             gap[i] = z_wheel[j] + t * (z_wheel[j + 1] - z_wheel[j]) - z_rail[i]
             w = yw_orig[j] + t * (yw_orig[j + 1] - yw_orig[j])
             ywo[i] = w
-            zon[i] = 1 if w < split else 0
-        best0 = np.inf
-        best1 = np.inf
-        ib0 = -1
-        ib1 = -1
+            zi = 0
+            for k in range(splits.size):
+                if w < splits[k]:
+                    zi = k + 1
+            zon[i] = zi
+        for zone in range(nz):
+            bests[zone] = np.inf
+            ibs[zone] = -1
         for i in range(1, n - 1):
-            g = gap[i]
             zi = zon[i]
-            if zi < 0 or zon[i - 1] != zi or zon[i + 1] != zi:
-                continue
-            if g <= gap[i - 1] and g < gap[i + 1]:
-                if zi == 0:
-                    if g < best0:
-                        best0 = g
-                        ib0 = i
-                elif g < best1:
-                    best1 = g
-                    ib1 = i
-        for zone in range(2):
-            ib = ib0 if zone == 0 else ib1
+            if zi < 0 or zon[i - 1] < 0 or zon[i + 1] < 0:
+                continue  # profile ends are no contact points
+            if gap[i] < bests[zi]:
+                bests[zi] = gap[i]
+                ibs[zi] = i
+        # no double count: a boundary minimum whose gap keeps falling into the neighbour
+        # zone, whose own point is the sample just across, belongs to that neighbour
+        drop = np.zeros(nz, dtype=np.bool_)
+        for zone in range(nz):
+            ib = ibs[zone]
             if ib < 0:
+                continue
+            for nb in (ib - 1, ib + 1):
+                zn = zon[nb]
+                if zn != zone and zn >= 0 and ibs[zn] == nb:
+                    if gap[nb] < gap[ib] or (gap[nb] == gap[ib] and zn < zone):
+                        drop[zone] = True
+        for zone in range(nz):
+            ib = ibs[zone]
+            if ib < 0 or drop[zone]:
                 out[iq, zone, 0] = 0.0
                 continue
             g0, g1, g2 = gap[ib - 1], gap[ib], gap[ib + 1]
             den = g0 - 2.0 * g1 + g2
             s = 0.0
-            if den > 0.0:
+            interior = zon[ib - 1] == zone and zon[ib + 1] == zone and g1 <= g0 and g1 < g2
+            if den > 0.0 and interior:
                 s = 0.5 * (g0 - g2) / den
                 if s > 0.5:
                     s = 0.5
@@ -189,12 +219,12 @@ def lookup(tab, grid, zone, q, roll, out):
 def rigid_point(tab, grid, q, roll, out):
     """The rigid (single-point) contact at (q, roll): the zone with the smaller gap.
 
-    Returns the zone index (0 tread, 1 flange), or −1 outside the table / no contact.
+    Returns the zone index (``< N_TREAD_ZONES`` tread), or −1 outside the table / no contact.
     """
     tmp = np.empty(N_FIELDS)
     best = -1
     gbest = math.inf
-    for zone in range(2):
+    for zone in range(tab.shape[0]):
         st = lookup(tab, grid, zone, q, roll, tmp)
         if st < 0:
             return -1

@@ -64,7 +64,7 @@ from railsim_cli.sim.core.vehicle_layout import (  # noqa: E402
     WK_SIZE,
 )
 from railsim_cli.sim.core.vehicle_rhs import CS_SIZE, friction_update, rhs, track_row  # noqa: E402
-from railsim_cli.sim.core.contact_table import N_FIELDS  # noqa: E402
+from railsim_cli.sim.core.contact_table import N_FIELDS, N_ZONES  # noqa: E402
 from railsim_cli.sim.core.vehicle_layout import NOUT, WR_KAPPA, WR_LIFT  # noqa: E402
 from railsim_cli.sim.core.wr_conical import N_POINT, R_ANGLE_MAX, R_N_CONTACTS, R_Q, R_Q_SWITCH, R_Y  # noqa: E402
 
@@ -234,9 +234,9 @@ def run_rk4(x: np.ndarray, p: np.ndarray, fs: np.ndarray, track: np.ndarray, tra
     ua = np.zeros(6)
     ub = np.zeros(6)
     tmp = np.zeros(20)
-    pts = np.zeros((2, N_POINT))
+    pts = np.zeros((N_ZONES, N_POINT))
     cs = np.zeros(CS_SIZE)
-    loc = np.zeros((2, 2, 2, N_FIELDS))
+    loc = np.zeros((N_ZONES, 2, 2, N_FIELDS))
     crow = np.zeros(T_NCOL)
     n_rows = 0
     t = t0
@@ -280,7 +280,7 @@ def eval_rhs(t: float, x: np.ndarray, p: np.ndarray, fs: np.ndarray, track: np.n
     ua = np.zeros(6)
     ub = np.zeros(6)
     tmp = np.zeros(20)
-    pts = np.zeros((2, N_POINT))
+    pts = np.zeros((N_ZONES, N_POINT))
     cs = np.zeros(CS_SIZE)
-    loc = np.zeros((2, 2, 2, N_FIELDS))
+    loc = np.zeros((N_ZONES, 2, 2, N_FIELDS))
     rhs(t, x, p, fs, track, track_s0, track_ds, tab, grid, rig, xdot, wk, rows, qf, ca, cb, ua, ub, pts, tmp, cs, loc)

@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from railsim_cli.sim.core.contact_table import F_GAP, F_LABEL, F_VALID, N_FIELDS, lookup
+from railsim_cli.sim.core.contact_table import F_GAP, F_LABEL, F_VALID, N_FIELDS, N_ZONES, lookup
 from railsim_cli.sim.core.track_lookup import section_at
 
 OFF_PANEL = -2
@@ -65,7 +65,7 @@ def stack_tables(tables) -> tuple[np.ndarray, np.ndarray]:
 # ---------------------------------------------------------------------------------------------
 # Run layout: the plain rail and the switch-panel sections in ONE table (for the vehicle kernel)
 #
-# ``tab[2 * b + zone, i_roll, i_q, field]``: block b = 0 is the plain rail, block k + 1 the
+# ``tab[N_ZONES * b + zone, i_roll, i_q, field]``: block b = 0 is the plain rail, block k + 1 the
 # switch-panel section k, all on one grid.  ``grid`` is extended:
 # ``[q_min, q_step, n_q, roll_min, roll_step, n_roll, K, panel_side, panel_s[0] ... panel_s[K-1]]``
 # (K sections, panel_side 0 = left rail, 1 = right rail).  A plain 6-entry grid means no panel.
@@ -111,9 +111,9 @@ def panel_local_table(tab, grid, i, w, q, roll, loc, loc_grid):
     ir = min(int(fr), nr - 2)
     tq = min(fq - iq, 1.0 - 1e-9)
     tr = min(fr - ir, 1.0 - 1e-9)
-    b0 = 2 * (i + 1)
-    b1 = 2 * (i + 2)
-    for zone in range(2):
+    b0 = N_ZONES * (i + 1)
+    b1 = N_ZONES * (i + 2)
+    for zone in range(N_ZONES):
         for a in range(2):
             for c in range(2):
                 c0 = tab[b0 + zone, ir + a, iq + c]
@@ -153,11 +153,11 @@ def panel_rigid_gap(tab, grid, i, w, q, roll, tmp):
     the smaller of the two zones' gaps, each blended in s (a zone present in one section only
     counts while its weight is at least 1/4); 1.0 where neither zone has a point."""
     best = 1.0
-    for zone in range(2):
+    for zone in range(N_ZONES):
         g = 0.0
         wt = 0.0
         for j in range(2):
-            b = 2 * (i + 1 + j) + zone
+            b = N_ZONES * (i + 1 + j) + zone
             if lookup(tab, grid, b, q, roll, tmp) == 1:
                 wj = w if j == 1 else 1.0 - w
                 g += wj * tmp[0]

@@ -155,7 +155,7 @@ from railsim_cli.sim.core.vehicle_layout import (
     WR_YCONTACT,
 )
 from railsim_cli.sim.core.contact_kernel import P_Y_RAIL, R_MY, wheel_contact
-from railsim_cli.sim.core.contact_table import N_FIELDS
+from railsim_cli.sim.core.contact_table import N_FIELDS, N_TREAD_ZONES, N_ZONES
 from railsim_cli.sim.core.track_dynamics import MIN_SUPPORT_FACTOR, rail_mass_rhs
 from railsim_cli.sim.core.track_switch_contact import panel_local_table, panel_rigid_gap, panel_section
 from railsim_cli.sim.core.wr_conical import (
@@ -405,9 +405,9 @@ def wheelset_rail_forces(p: np.ndarray, tab: np.ndarray, grid: np.ndarray, rig: 
                     status = -1
                     for j in range(rec.shape[0]):
                         rec[j] = 0.0
-                    for j in range(pts.shape[1]):
-                        pts[0, j] = 0.0
-                        pts[1, j] = 0.0
+                    for zz in range(pts.shape[0]):
+                        for j in range(pts.shape[1]):
+                            pts[zz, j] = 0.0
                 else:
                     status = wheel_contact(loc, loc_grid, side, q_loc, roll, approach, psi, v, dvx, vy, vz,
                                            phid, psid + v * kappa, spin, p[P_PC_MU_TREAD], p[P_PC_MU_FLANGE],
@@ -429,6 +429,20 @@ def wheelset_rail_forces(p: np.ndarray, tab: np.ndarray, grid: np.ndarray, rig: 
             rec[WR_STATUS] = status
             rec[WR_Q] = q
             rec[WR_YCONTACT] = side * (p[P_PC_ORIGIN] + pts[0, P_Y_RAIL]) + y_irr
+            # tread zones and flange zones (contact_table.N_TREAD_ZONES); radius of the first loaded
+            n_t = 0.0
+            n_f = 0.0
+            rad = 0.0
+            for zz in range(pts.shape[0]):
+                if zz < N_TREAD_ZONES:
+                    n_t += pts[zz, P_N]
+                else:
+                    n_f += pts[zz, P_N]
+                if rad == 0.0 and pts[zz, P_N] > 0.0:
+                    rad = pts[zz, P_RADIUS]
+            rec[WR_N_TREAD] = n_t
+            rec[WR_N_FLANGE] = n_f
+            rec[WR_RADIUS] = rad if rad > 0.0 else pts[N_TREAD_ZONES, P_RADIUS]
         else:
             # the wheel's contact coordinate moves with the lateral swing r0·sin φ of its lowest point
             # (as the tape-circle point of the profile contact): with it Klingel's law holds exactly
@@ -440,9 +454,10 @@ def wheelset_rail_forces(p: np.ndarray, tab: np.ndarray, grid: np.ndarray, rig: 
             rec[WR_STATUS] = status
             rec[WR_Q] = q
             rec[WR_YCONTACT] = side * d + y_irr
-        rec[WR_N_TREAD] = pts[0, P_N]
-        rec[WR_N_FLANGE] = pts[1, P_N]
-        rec[WR_RADIUS] = pts[0, P_RADIUS] if pts[0, P_N] > 0.0 else pts[1, P_RADIUS]
+            # the conical contact writes row 0 tread, row 1 flange
+            rec[WR_N_TREAD] = pts[0, P_N]
+            rec[WR_N_FLANGE] = pts[1, P_N]
+            rec[WR_RADIUS] = pts[0, P_RADIUS] if pts[0, P_N] > 0.0 else pts[1, P_RADIUS]
         rec[WR_KAPPA] = kappa
         # move the resultant from the wheel centre (σ d cos φ, σ d sin φ from the axle) to the wheelset centre
         ry = side * d * cphi
@@ -498,7 +513,7 @@ CS_SIZE = CS_CELL + N_FIELDS
 
 def rhs_scratch() -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """``(pts, tmp, cs, loc)``: the scratch arrays :func:`rhs` needs, allocated once per run."""
-    return np.zeros((2, N_POINT)), np.zeros(20), np.zeros(CS_SIZE), np.zeros((2, 2, 2, N_FIELDS))
+    return np.zeros((N_ZONES, N_POINT)), np.zeros(20), np.zeros(CS_SIZE), np.zeros((N_ZONES, 2, 2, N_FIELDS))
 
 
 @njit(cache=True)

@@ -30,7 +30,7 @@ import math
 import numpy as np
 from numba import njit
 
-from railsim_cli.sim.core.contact_table import N_FIELDS
+from railsim_cli.sim.core.contact_table import N_FIELDS, N_TREAD_ZONES, N_ZONES
 
 from railsim_cli.sim.core.vehicle_cache import ensure_fresh_cache
 
@@ -141,11 +141,11 @@ def run_wheelset(x, p, wp, tab, grid, rig, row, dt, n_steps, out_every, out):
     xs = np.zeros(N_X)
     recs = np.zeros((2, NOUT))
     recs2 = np.zeros((2, NOUT))
-    pts = np.zeros((2, N_POINT))
+    pts = np.zeros((N_ZONES, N_POINT))
     tmp = np.zeros(8)
     st = np.zeros(8)
     gen = np.zeros(5)
-    loc = np.zeros((2, 2, 2, N_FIELDS))
+    loc = np.zeros((N_ZONES, 2, 2, N_FIELDS))
     loc_grid = np.zeros(6)
     cell = np.zeros(N_FIELDS)
     n_rows = 0

@@ -361,7 +361,7 @@ class Track:
         (−30 … +45 mm), which covers every section (they share the running-line frame); the
         tread/flange ``zone_split`` defaults to the builder's split for the plain rail, the same for
         all sections so that their zones can be blended.
-        Memory: sections × 2 × n_roll × n_q × 16 × 8 bytes (56 sections on the builder's default
+        Memory: sections × N_ZONES (4) × n_roll × n_q × 16 × 8 bytes (56 sections on the builder's default
         grid ≈ 270 MB: pass a coarser ``q_step`` or roll range where that is too much).
         """
         from railsim_cli.sim.contact.geometry import nominal_offset
@@ -380,7 +380,7 @@ class Track:
             from railsim_cli.sim.contact.geometry import build_contact_table
 
             probe = build_contact_table(wheel, plain, q_range=q_range, q_step=2e-4, roll_range=(-0.002, 0.002))
-            kwargs["zone_split"] = probe.zone_split
+            kwargs["zone_split"] = list(probe.zone_splits)
         tables = self.contact_tables(wheel, indices=chosen, q_range=q_range, **kwargs)
         stack, grid = stack_tables(tables)
         return stack, grid, self.switch_panel.series_s[chosen].astype(np.float64)

@@ -144,17 +144,19 @@ def switch_panel_tables(track, wheel, nominal_radius: float = 0.46, *, q_step: f
                   roll_step=grid_p["roll_step"], profile_step=grid_p["profile_step"],
                   youngs_modulus=grid_p["youngs_modulus"], poisson_ratio=grid_p["poisson_ratio"],
                   nominal_radius=nominal_radius)
-        # one tread/flange split for the whole series: the builder's own split for the plain rail
+        # one set of zone boundaries for the whole series (blending needs the same zones): the
+        # builder's own boundaries for the plain rail
         probe = build_contact_table(wheel, plain, **{**kw, "q_step": 2e-4, "roll_range": (-0.002, 0.002)})
-        kw["zone_split"] = probe.zone_split
+        kw["zone_split"] = list(probe.zone_splits)
         tb = time.perf_counter()
         plain_tab = build_contact_table(wheel, plain, **kw)
         grid = plain_tab.grid.copy()
-        tables = np.empty((2 * (len(sections) + 1),) + plain_tab.data.shape[1:], dtype=dtype)
-        tables[0:2] = plain_tab.data
+        nz = ct.N_ZONES
+        tables = np.empty((nz * (len(sections) + 1),) + plain_tab.data.shape[1:], dtype=dtype)
+        tables[0:nz] = plain_tab.data
         for k, sec in enumerate(sections):
-            tables[2 * k + 2: 2 * k + 4] = build_contact_table(wheel, sec, **kw).data
-        meta = {"zone_split": probe.zone_split, "grid": grid.tolist(), "panel_s": panel_s.tolist(),
+            tables[nz * (k + 1): nz * (k + 2)] = build_contact_table(wheel, sec, **kw).data
+        meta = {"zone_split": probe.zone_split, "zone_splits": [float(v) for v in probe.zone_splits], "grid": grid.tolist(), "panel_s": panel_s.tolist(),
                 "wheel": wheel.name, "track": track.name, "sections": len(sections),
                 "build_seconds": time.perf_counter() - tb, "grid_parameters": grid_p}
         return {"tables": tables, "grid": grid, "panel_s": panel_s}, meta
@@ -164,7 +166,7 @@ def switch_panel_tables(track, wheel, nominal_radius: float = 0.46, *, q_step: f
     else:
         (arrays, meta), hit = build(), False
     tables = arrays["tables"]
-    stack = tables[2:].reshape((len(sections), 2) + tables.shape[1:])
+    stack = tables[ct.N_ZONES:].reshape((len(sections), ct.N_ZONES) + tables.shape[1:])
     return SwitchPanelTables(stack=stack, tables=tables, grid=np.asarray(arrays["grid"], dtype=np.float64),
                              panel_s=np.asarray(arrays["panel_s"], dtype=np.float64),
                              zone_split=float(meta["zone_split"]), key=key, cache_hit=hit,
@@ -185,7 +187,7 @@ def run_tables(track, wheel, nominal_radius: float = 0.46, **kwargs):
     t = switch_panel_tables(track, wheel, nominal_radius, **kwargs)
     side = 0.0 if track.switch_panel.rail == "left" else 1.0
     grid = np.concatenate([t.grid[:6], [float(t.panel_s.size), side], t.panel_s]).astype(np.float64)
-    plain = np.asarray(t.tables[0:2], dtype=np.float64)
+    plain = np.asarray(t.tables[0:ct.N_ZONES], dtype=np.float64)
     rig = np.min(np.where(plain[:, :, :, ct.F_VALID] > 0.5, plain[:, :, :, ct.F_GAP], 1.0), axis=0)
     info = {"key": t.key, "cache_hit": t.cache_hit, "seconds": t.seconds, "bytes": int(t.tables.nbytes),
             "sections": int(t.panel_s.size), "zone_split": t.zone_split}

@@ -18,7 +18,7 @@ from railsim_cli.sim.core import wr_conical as W
 from railsim_cli.sim.core.contact_kernel import N_POINT, R_Q
 from railsim_cli.sim.core import vehicle_wheelset as K
 from railsim_cli.sim.vehicle.contact_params import contact_vector, profile_contact_options
-from railsim_cli.sim.core.contact_table import N_FIELDS
+from railsim_cli.sim.core.contact_table import N_FIELDS, N_TREAD_ZONES, N_ZONES
 from railsim_cli.sim.vehicle.wheel_rail import contact_pair, dummy_pair_arrays, set_profile_params
 
 SPIN_MODES = {"rolling": 0, "solid": 1, "independent": 2}
@@ -73,11 +73,11 @@ def _equilibrium(x: np.ndarray, p, wp, tab, grid, rig, row) -> np.ndarray:
     ps[L.P_CP + W.CP_CN] = 0.0
     xdot = np.zeros(K.N_X)
     recs = np.zeros((2, L.NOUT))
-    pts = np.zeros((2, N_POINT))
+    pts = np.zeros((N_ZONES, N_POINT))
     tmp = np.zeros(8)
     st = np.zeros(8)
     gen = np.zeros(5)
-    loc = np.zeros((2, 2, 2, N_FIELDS))
+    loc = np.zeros((N_ZONES, 2, 2, N_FIELDS))
     loc_grid = np.zeros(6)
     cell = np.zeros(N_FIELDS)
     wq = wp.copy()

@@ -94,10 +94,11 @@ def _derive(tab: np.ndarray, grid: np.ndarray) -> tuple[np.ndarray, float, float
     nr = int(grid[5])
     ir0 = int(round((0.0 - grid[3]) / grid[4]))
     ir0 = min(max(ir0, 0), nr - 1)
-    valid = tab[1, ir0, :, ct.F_VALID] > 0.5
-    if not np.any(valid):
+    # the steepest flange-zone point at zero roll (root and flank zones together)
+    fl = tab[ct.N_TREAD_ZONES:, ir0]
+    ang = np.max(np.where(fl[:, :, ct.F_VALID] > 0.5, fl[:, :, ct.F_ANGLE], -np.inf), axis=0)
+    if not np.any(np.isfinite(ang)):
         raise InputError("the contact table has no flange point at zero roll")
-    ang = np.where(valid, tab[1, ir0, :, ct.F_ANGLE], -np.inf)
     i = int(np.argmax(ang))
     q_root = float(grid[0] + grid[1] * i)
     return np.ascontiguousarray(rig), q_root, float(ang[i])
@@ -157,7 +158,7 @@ def pair_from_run_tables(base: ContactPair, tables: np.ndarray, grid: np.ndarray
     first 6 entries the table grid).  The statics, h0, q_root and the lift reference then come
     from the table the integration uses off the panel (run grid, float32 values).
     """
-    tab = np.ascontiguousarray(np.asarray(tables[0:2], dtype=np.float64))
+    tab = np.ascontiguousarray(np.asarray(tables[0:ct.N_ZONES], dtype=np.float64))
     g6 = np.ascontiguousarray(np.asarray(grid[:6], dtype=np.float64))
     rig, q_root, amax = _derive(tab, g6)
     return ContactPair(tab=tab, grid=g6, rig=rig, shear_modulus=base.shear_modulus,
@@ -169,7 +170,7 @@ def pair_from_run_tables(base: ContactPair, tables: np.ndarray, grid: np.ndarray
 
 def dummy_pair_arrays() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Placeholder ``(tab, grid, rig)`` for runs with the conical contact (never read)."""
-    tab = np.zeros((2, 2, 2, ct.N_FIELDS))
+    tab = np.zeros((ct.N_ZONES, 2, 2, ct.N_FIELDS))
     grid = np.array([0.0, 1.0, 2.0, 0.0, 1.0, 2.0])
     return tab, grid, np.ones((2, 2))
 
