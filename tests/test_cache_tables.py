@@ -38,7 +38,7 @@ def test_run_grid_matches_the_default_grid(setup, s_target):
     q0 = nominal_offset(wheel, track.rail_profile_object())
     qr = (q0 + pt.RUN_Q_RANGE[0], q0 + pt.RUN_Q_RANGE[1])
     fine = build_contact_table(wheel, sec, q_range=qr)
-    run = build_contact_table(wheel, sec, q_range=qr, q_step=pt.RUN_Q_STEP, zone_split=fine.zone_split)
+    run = build_contact_table(wheel, sec, q_range=qr, q_step=pt.RUN_Q_STEP, zone_split=list(fine.zone_splits))
     run_data = run.data.astype(pt.RUN_DTYPE)
     rng = np.random.default_rng(7)
     a, b = np.zeros(ct.N_FIELDS), np.zeros(ct.N_FIELDS)
@@ -48,7 +48,7 @@ def test_run_grid_matches_the_default_grid(setup, s_target):
     for _ in range(n):
         q = rng.uniform(qr[0] + 1e-4, qr[1] - 1e-4)
         roll = rng.uniform(-0.02, 0.02)
-        zone = int(rng.integers(2))
+        zone = int(rng.integers(ct.N_ZONES))
         s1 = ct.lookup(fine.data, fine.grid, zone, q, roll, a)
         s2 = ct.lookup(run_data, run.grid, zone, q, roll, b)
         if s1 != s2:

@@ -40,6 +40,10 @@ N_FIELDS = 16
 
 #: zones of a table: outer tread | inner tread | flange root | flank (see the module docstring)
 N_ZONES = 4
+#: a zone's boundary minimum whose gap keeps falling into the neighbour zone is dropped when the
+#: neighbour's point lies within this distance on the rail [m]: the same place (inside its Hertz
+#: patch, semi-axes 3 … 7 mm on S1002/60E1), so its load is not counted twice
+ZONE_MERGE = 1.0e-3
 #: zones ``0 … N_TREAD_ZONES − 1`` are tread zones (tread friction), the others flange zones
 N_TREAD_ZONES = 2
 
@@ -58,8 +62,8 @@ def scan_gaps(y_rail, z_rail, y_wheel, z_wheel, yw_orig, q_grid, splits, out):
     A zone's point is the lowest gap of its samples (profile ends excluded), so the gap of
     a zone is continuous in q even where its lowest minimum moves.  A minimum on a zone
     boundary is dropped when the gap keeps falling across the boundary and the
-    neighbouring zone's point is the sample just across (the neighbour holds that place:
-    no load counted twice).  Parabolic refinement only for interior local minima.
+    neighbouring zone's point lies within ``ZONE_MERGE`` of it (the neighbour holds that
+    place: no load counted twice).  Parabolic refinement only for interior local minima.
     """
     n = y_rail.size
     nw = y_wheel.size
@@ -112,7 +116,7 @@ def scan_gaps(y_rail, z_rail, y_wheel, z_wheel, yw_orig, q_grid, splits, out):
                 continue
             for nb in (ib - 1, ib + 1):
                 zn = zon[nb]
-                if zn != zone and zn >= 0 and ibs[zn] == nb:
+                if zn != zone and zn >= 0 and ibs[zn] >= 0 and abs(ibs[zn] - ib) * h <= ZONE_MERGE:
                     if gap[nb] < gap[ib] or (gap[nb] == gap[ib] and zn < zone):
                         drop[zone] = True
         for zone in range(nz):
