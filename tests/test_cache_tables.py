@@ -72,7 +72,7 @@ def test_panel_tables_cached_and_usable(setup, tmp_path, monkeypatch):
     first = pt.switch_panel_tables(track, wheel, indices=idx)
     again = pt.switch_panel_tables(track, wheel, indices=idx)
     assert not first.cache_hit and again.cache_hit and first.key == again.key
-    assert again.stack.dtype == np.float32 and again.stack.shape[0] == 3 and again.tables.shape[0] == 8
+    assert again.stack.dtype == np.float32 and again.stack.shape[0] == 3 and again.tables.shape[0] == 4 * ct.N_ZONES
     assert again.seconds < 0.5
     np.testing.assert_array_equal(np.asarray(first.stack), np.asarray(again.stack))
     # another wheel profile is another entry

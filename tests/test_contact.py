@@ -316,9 +316,9 @@ def test_combined_switch_section_labels():
     table = build_contact_table(wheel, section, 0.46)
     q0 = nominal_offset(wheel, section)
     zone_f, cell_f = table.rigid(q0 + 0.008, 0.0)
-    assert zone_f == 1 and int(cell_f[ct.F_LABEL]) == 2  # flange on the switch rail
+    assert zone_f >= NT and int(cell_f[ct.F_LABEL]) == 2  # flange on the switch rail
     zone_t, cell_t = table.rigid(q0, 0.0)
-    assert zone_t == 0 and int(cell_t[ct.F_LABEL]) == 1  # the tread on the (higher) stock rail
+    assert zone_t < NT and int(cell_t[ct.F_LABEL]) == 1  # the tread on the (higher) stock rail
     labels = set(np.unique(table.data[:, :, :, ct.F_LABEL][table.data[:, :, :, ct.F_VALID] > 0.5]).astype(int))
     assert labels == {1, 2}
 

@@ -9,12 +9,13 @@ smooth gap it must stay the parabola's vertex.
 
 import numpy as np
 
-from railsim_cli.sim.core.contact_table import scan_gaps
+from railsim_cli.sim.core.contact_table import N_ZONES, scan_gaps
 
 
 def _scan(y_rail, z_rail, y_wheel, z_wheel, q):
-    out = np.zeros((1, 2, 4))
-    scan_gaps(y_rail, z_rail, y_wheel, z_wheel, y_wheel.copy(), np.array([q]), -1.0, out)
+    out = np.zeros((1, N_ZONES, 4))
+    # every wheel point in zone 0 (the wheel coordinates here are above -1 m)
+    scan_gaps(y_rail, z_rail, y_wheel, z_wheel, y_wheel.copy(), np.array([q]), np.full(N_ZONES - 1, -1.0), out)
     return out[0, 0]
 
 

@@ -62,11 +62,12 @@ def test_off_the_panel(series):
 
 def _rigid(series, s, dq):
     """The carrying point at (s, q0 + dq): the zone with the smaller gap (rigid contact)."""
-    st0, c0 = _look(series, 0, s, dq)
-    st1, c1 = _look(series, 1, s, dq)
-    if st0 == 1 and (st1 != 1 or c0[ct.F_GAP] <= c1[ct.F_GAP]):
-        return c0
-    return c1 if st1 == 1 else None
+    best = None
+    for zone in range(ct.N_ZONES):
+        st, c = _look(series, zone, s, dq)
+        if st == 1 and (best is None or c[ct.F_GAP] < best[ct.F_GAP]):
+            best = c
+    return best
 
 
 def _max_flange_angle(series, s):

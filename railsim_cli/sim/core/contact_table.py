@@ -125,9 +125,33 @@ def scan_gaps(y_rail, z_rail, y_wheel, z_wheel, yw_orig, q_grid, splits, out):
                 out[iq, zone, 0] = 0.0
                 continue
             g0, g1, g2 = gap[ib - 1], gap[ib], gap[ib + 1]
+            if zon[ib - 1] != zone or zon[ib + 1] != zone:
+                # a boundary sample: the point at the zone boundary itself (wheel coordinate = the
+                # split, linear between this sample and the one across), so that the point and its
+                # gap move continuously with q instead of in steps of one sample
+                nb = ib + 1 if zon[ib + 1] != zone else ib - 1
+                if zon[ib - 1] != zone and zon[ib + 1] != zone and gap[ib - 1] < gap[ib + 1]:
+                    nb = ib - 1
+                zn = zon[nb]
+                sp = splits[min(zone, zn)]
+                dw = ywo[nb] - ywo[ib]
+                tb = (sp - ywo[ib]) / dw if dw != 0.0 else 0.0
+                if tb < 0.0:
+                    tb = 0.0
+                elif tb > 1.0:
+                    tb = 1.0
+                gb = g1 + tb * (gap[nb] - g1)
+                if gb > g1:
+                    gb = g1
+                    tb = 0.0
+                out[iq, zone, 0] = 1.0
+                out[iq, zone, 1] = y_rail[ib] + tb * (y_rail[nb] - y_rail[ib])
+                out[iq, zone, 2] = gb
+                out[iq, zone, 3] = ywo[ib] + tb * dw
+                continue
             den = g0 - 2.0 * g1 + g2
             s = 0.0
-            interior = zon[ib - 1] == zone and zon[ib + 1] == zone and g1 <= g0 and g1 < g2
+            interior = g1 <= g0 and g1 < g2
             if den > 0.0 and interior:
                 s = 0.5 * (g0 - g2) / den
                 if s > 0.5:

@@ -119,6 +119,7 @@ def switch_panel_tables(track, wheel, nominal_radius: float = 0.46, *, q_step: f
     """
     from railsim_cli.errors import InputError
     from railsim_cli.sim.contact.geometry import build_contact_table, nominal_offset
+    from railsim_cli.sim.core import contact_table as ct
 
     t0 = time.perf_counter()
     if track.switch_panel is None:
