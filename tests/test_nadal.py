@@ -70,7 +70,7 @@ def test_solid_wheelset_values_reported():
     assert run.status == "derailed" and run.info == 0
 
 
-@pytest.mark.xfail(strict=True, reason="known limit (docs/model.md): the S1002/60E1 flange-zone point jumps from 35 deg "
+@pytest.mark.xfail(strict=True, reason="known limit (docs/model.md): model 0.2: the S1002/60E1 flange-zone point jumped 35 -> 70 deg "
                    "to 70 deg inside one table cell; a wheel pressed there chatters instead of climbing smoothly "
                    "and climbs well above Nadal (1.3-1.7 x measured), outside the 0.95-1.10 band")
 def test_flange_climb_at_nadal_profile_contact():

@@ -74,8 +74,10 @@ def test_two_point_contact_and_load_transfer_to_the_switch_rail(runs):
     _, ts = runs("nominal")
     on_panel = (ts["s"] >= 0.0) & (ts["s"] <= 5.925)
     assert (ts["n_contacts_1L"][on_panel] >= 2).any()
-    # the points of a two-point sample lie on the stock rail (tread) and the switch rail (flange)
-    two = on_panel & (ts["n_contacts_1L"] >= 2) & (ts["s"] > 0.5)
+    # while the blade is below the stock rail's height (s < 2.6 m, test_turnout_contact_series) the
+    # points of a two-point sample lie on the stock rail (tread) and the switch rail (flange); past it
+    # two points can be the two tread zones on the switch rail (model 0.3: 4 zones)
+    two = on_panel & (ts["n_contacts_1L"] >= 2) & (ts["s"] > 0.5) & (ts["s"] < 2.6)
     share_two = (ts["Q_switch_1L"][two] / ts["Q_1L"][two]).to_numpy()
     assert share_two.size and np.median(share_two) > 0.05 and np.median(share_two) < 0.95
     share = lambda a, b: float(np.mean(_window(ts, "Q_switch_1L", a, b) / _window(ts, "Q_1L", a, b)))  # noqa: E731
