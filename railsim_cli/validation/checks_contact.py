@@ -339,7 +339,7 @@ def nadal_kernel():
     ck.wheel_contact(t.data, t.grid, 1.0, q, 0.0, approach, yaw, speed, 0.0, 0.0, 0.0, 0.0, 0.0,
                      speed / cell[ct.F_RADIUS] - speed / t.nominal_radius, mu, mu, 0, 1.0, 1.0, 0.0,
                      t.shear_modulus, t.nominal_radius, p, res)
-    beta = float(p[1, ck.P_ANGLE])
+    beta = float(p[zone, ck.P_ANGLE])  # the rigid point's zone (the flank)
     nadal = (math.tan(beta) - mu) / (1 + mu * math.tan(beta))
     return compare(float(res[ck.R_Y] / res[ck.R_Q]), nadal, unit="", rel=0.025,
                    source=f"Nadal (tan β − μ)/(1 + μ tan β), β = {math.degrees(beta):.1f}°, μ = {mu}")
