@@ -73,3 +73,29 @@ def test_lateral_force_continuous_from_root_to_flank(s1002_60e1):
     assert d.max() < 10e3
     old = build_contact_table(t.wheel, t.rail, zone_split=t.zone_split)  # one flange zone
     assert steps(old)[1].max() > 30e3
+
+
+@pytest.mark.slow
+def test_laden_190m_run_is_step_converged(tmp_path):
+    """The laden Y25 through the 190 m turnout (the run whose flange point hopped in model 0.2: Q spikes of
+    584–687 kN on 1L at s 12.4–12.5 m, max (Y/Q)2m 0.754 / 0.721 / 0.743 at 2e-4 / 1e-4 / 5e-5 s): halving
+    the step changes max (Y/Q)2m of 1L by less than 2 % (the tare run's bound in test_turnout_run.py;
+    measured 0.653 at both steps) and no wheel load exceeds 2.5 Q0 (the spikes were 5–6 Q0)."""
+    import json
+
+    import pandas as pd
+
+    from railsim_cli.sim.scenario import load_scenario
+    from railsim_cli.sim.simulation import run_scenario
+
+    out = {}
+    for dt in ("2e-4", "1e-4"):
+        d = tmp_path / dt
+        run_scenario(load_scenario("y25_laden_turnout190_40kmh", [f"solver.time_step={dt}"]), d)
+        out[dt] = (json.loads((d / "summary.json").read_text()), pd.read_parquet(d / "timeseries.parquet"))
+    a, b = (out[k][0]["max_yq"]["1L"] for k in ("2e-4", "1e-4"))
+    assert abs(a - b) / b < 0.02
+    ts = out["1e-4"][1]
+    q0 = float(ts["Q_1L"].iloc[0])
+    assert 0.4 < b < 0.8
+    assert float(ts[[f"Q_{w}" for w in ("1L", "1R", "2L", "2R")]].max().max()) < 2.5 * q0
