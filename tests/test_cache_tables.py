@@ -44,6 +44,8 @@ def test_run_grid_matches_the_default_grid(setup, s_target):
     a, b = np.zeros(ct.N_FIELDS), np.zeros(ct.N_FIELDS)
     err = {f: [] for f in (ct.F_GAP, ct.F_ANGLE, ct.F_RADIUS, ct.F_Y_RAIL)}
     mismatch = 0
+    rig = np.zeros(ct.N_FIELDS)
+    near_gap = []  # points that can carry load: within 0.5 mm of the rigid gap (loaded approach <= 0.1 mm)
     n = 3000
     for _ in range(n):
         q = rng.uniform(qr[0] + 1e-4, qr[1] - 1e-4)
@@ -56,10 +58,18 @@ def test_run_grid_matches_the_default_grid(setup, s_target):
         elif s1 == 1:
             for f in err:
                 err[f].append(abs(a[f] - b[f]))
+            ct.rigid_point(fine.data, fine.grid, q, roll, rig)
+            if a[ct.F_GAP] - rig[ct.F_GAP] < 0.5e-3:
+                near_gap.append(abs(a[ct.F_GAP] - b[ct.F_GAP]))
     assert mismatch <= 0.005 * n
     assert len(err[ct.F_GAP]) > 0.3 * n
     p99 = {f: float(np.percentile(v, 99)) for f, v in err.items()}
-    assert p99[ct.F_GAP] < 1e-6
+    # model 0.3: a zone's point may sit on its boundary (lowest gap of the zone, not a local minimum);
+    # its gap has kinks in q where the zone's lowest point moves, so the coarser run grid
+    # interpolates it less well: p99 2.4-7.9 um over all points (mostly far from any contact),
+    # 0.4-0.7 um over the points within 0.5 mm of the rigid gap, the ones that can be loaded
+    assert float(np.percentile(near_gap, 99)) < 1e-6
+    assert p99[ct.F_GAP] < 1e-5
     assert p99[ct.F_ANGLE] < 5e-3
     assert p99[ct.F_RADIUS] < 5e-5
     assert p99[ct.F_Y_RAIL] < 5e-4
