@@ -70,9 +70,9 @@ def test_solid_wheelset_values_reported():
     assert run.status == "derailed" and run.info == 0
 
 
-@pytest.mark.xfail(strict=True, reason="known limit (docs/model.md): model 0.2: the S1002/60E1 flange-zone point jumped 35 -> 70 deg "
-                   "to 70 deg inside one table cell; a wheel pressed there chatters instead of climbing smoothly "
-                   "and climbs well above Nadal (1.3-1.7 x measured), outside the 0.95-1.10 band")
+@pytest.mark.xfail(strict=True, reason="known limit (docs/model.md): model 0.2's flange-point hop (35 -> 70 deg in one "
+                   "table cell) is gone with the four zones of model 0.3, but the pressed wheel still climbs at 1.35 x "
+                   "Nadal (measured), outside the 0.95-1.10 band, and its derailment is not read as flange climb (info 1)")
 def test_flange_climb_at_nadal_profile_contact():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")

@@ -27,5 +27,6 @@ contact:
 solver:
   time_step: 1e-4 s                  # convergence (docs/model.md, Time step): the tare runs give the same max Y/Q at 2e-4,
                                      # 1e-4 and 5e-5 s since the code-review fixes; the laden 190 m run does not (0.754 /
-                                     # 0.721 / 0.743: flange chatter past the heel), so 1e-4 s stays
+                                     # 0.721 / 0.743: flange chatter past the heel), so 1e-4 s stays; model 0.3 (four
+                                     # contact zones): 0.653 at 2e-4, 1e-4 and 5e-5 s alike
   initial_state: static

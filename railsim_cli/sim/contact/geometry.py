@@ -20,16 +20,18 @@ the left and the right wheel):
   height).  A zone is in contact when ``approach > gap``; the vertical interpenetration
   is ``approach − gap`` and the normal one ``(approach − gap) cos(angle)``.
 
-For every (q, roll) on the grid and each wheel zone (tread, flange: split at a wheel
-coordinate where no contact point ever lies, by default the middle of the jump of the
-rigid contact point at zero roll) the table holds the lowest interior local minimum
-of the vertical gap ``z_wheel(y) − z_rail(y)`` (the point where both surfaces have the
-same slope, so the common normal), and at that point: positions on rail and wheel,
+For every (q, roll) on the grid and each of the ``N_ZONES`` wheel zones (model 0.3: outer
+tread, inner tread, flange root, flank; split in the middle of the jumps of the rigid contact
+point at zero roll, :func:`zone_splits_from_rigid`) the table holds the lowest vertical gap
+``z_wheel(y) − z_rail(y)`` of the zone, its boundary included (an interior minimum is where
+both surfaces have the same slope, so the common normal; a boundary minimum is kept unless
+the neighbour zone holds the same place, :func:`railsim_cli.sim.core.contact_table.scan_gaps`),
+and at that point: positions on rail and wheel,
 contact angle, rolling radius ``r0 − z_wheel``, lateral curvatures, the Hertz
 constants (:mod:`railsim_cli.sim.contact.hertz`) with longitudinal relative curvature
 ``A = cos(angle) / (2 r)`` (rail straight) and lateral ``B = (κ_wheel + κ_rail) / 2``,
 and Kalker's C11, C22, C23 for the resulting ``a/b``.  Each zone has its own cell, so
-no interpolation mixes a tread point with a flange point.
+no interpolation mixes points of two zones.
 
 Yaw is not a table coordinate: for the small yaw angles of a wheelset the lateral
 geometry is that of the unyawed wheel, and the kernel moves the contact point ahead

@@ -62,7 +62,8 @@ Inputs
 
 Outputs (preallocated, overwritten)
 -----------------------------------
-``points[2, N_POINT]``: row 0 the tread-zone point, row 1 the flange-zone point;
+``points[N_ZONES, N_POINT]``: one row per table zone (contact_table: 0 outer tread, 1 inner tread,
+2 flange root, 3 flank; rows ``< N_TREAD_ZONES`` take ``mu_tread``, the others ``mu_flange``);
 columns ``P_*`` below.  ``P_ACTIVE`` is 1 for a loaded point.  ``P_N`` normal force
 [N]; ``P_FX`` longitudinal creep force on the wheel [N] (+x); ``P_FT`` lateral creep
 force in the contact plane [N], positive towards the field side of the wheel along
