@@ -91,25 +91,8 @@ def test_klingel_s1002_60e1_against_equivalent_conicity():
     # the creep forces of the wheel's points add up to zero).  The kinematic wave of that Δr(y) is the
     # reference; the rigid γe(2 mm) = 0.229 (single lowest point) gives 7.7 m, which the elastic
     # contact no longer follows (measured 10.14 m against 10.5 m, -3.5 %).
-    from railsim_cli.sim.core import contact_kernel as ck
-    from railsim_cli.sim.core import contact_table as ct
-
-    def rolling_radius(points, tab, q, roll):
-        w = r = 0.0
-        for zone in range(ct.N_ZONES):
-            pt = points[zone]
-            if pt[ck.P_N] > 0.0:
-                c11 = tab.point(zone, q, roll)[ct.F_C11]
-                w += pt[ck.P_A] * pt[ck.P_B] * c11
-                r += pt[ck.P_A] * pt[ck.P_B] * c11 * pt[ck.P_RADIUS]
-        return r / w
-
-    dr_el = []
-    for y in ys:
-        res = ws.elastic(float(y), 50e3)
-        q_l, r_l, q_r, r_r = ws.wheel_coordinates(float(y), res["roll"])
-        dr_el.append(rolling_radius(res["L"][0], ws.left, q_l, r_l) - rolling_radius(res["R"][0], ws.right, q_r, r_r))
-    g_el = float(equivalent_conicity(ys, np.array(dr_el), [amplitude], nominal_radius=R0, half_distance=E0)[0])
+    dr_el = np.array([ws.elastic_delta_r(float(y), 50e3) for y in ys])
+    g_el = float(equivalent_conicity(ys, dr_el, [amplitude], nominal_radius=R0, half_distance=E0)[0])
     lam_el = 2.0 * math.pi * math.sqrt(R0 * E0 / g_el)
     print(f"elastic creep-weighted gamma_e {g_el:.3f}, lambda {lam_el:.3f} m ({(lam / lam_el - 1) * 100:+.1f} %)")
     assert abs(lam / lam_el - 1.0) < 0.05

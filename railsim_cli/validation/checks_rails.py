@@ -61,9 +61,11 @@ def klingel_cone_02():
 
 @check("rails.klingel_s1002", "Free wheelset, S1002 on 60E1 1:40, 5 m/s, A = 2 mm: first wavelength", quick=False)
 def klingel_s1002():
-    """Against λ(γe(A)) with γe(2 mm) from the contact code's EN 15302 integration of the rigid
-    Δr(y) of the same contact table (5 %: spin, gravitational stiffness and the contact points'
-    roll swing, which the kinematic formula leaves out, lengthen the wave by a few per cent)."""
+    """Against λ(γe(A)) with γe(2 mm) from the contact code's EN 15302 integration of the elastic
+    Δr(y) of the same contact table, 50 kN a wheel, each wheel's radius weighted over its loaded
+    points by their creep coefficients (model 0.3: two tread points share the load at the centre;
+    ``WheelsetOnTrack.elastic_delta_r``); 5 %: spin, gravitational stiffness and the contact points'
+    roll swing, which the kinematic formula leaves out, change the wave by a few per cent."""
     from railsim_cli.sim.contact.conicity import equivalent_conicity
     from railsim_cli.sim.contact.geometry import ContactTable
     from railsim_cli.sim.contact.wheelset import WheelsetOnTrack
@@ -80,7 +82,9 @@ def klingel_s1002():
     ws = WheelsetOnTrack(table, table)
     ys = np.arange(-0.008, 0.00801, 0.0002)
     dr = np.array([ws.rigid(float(y))["delta_r"] for y in ys])
-    gamma_e = float(equivalent_conicity(ys, dr, [amplitude], nominal_radius=R0, half_distance=E0)[0])
+    gamma_rigid = float(equivalent_conicity(ys, dr, [amplitude], nominal_radius=R0, half_distance=E0)[0])
+    dr_el = np.array([ws.elastic_delta_r(float(y), 50e3) for y in ys])
+    gamma_e = float(equivalent_conicity(ys, dr_el, [amplitude], nominal_radius=R0, half_distance=E0)[0])
     lam_ref = 2.0 * math.pi * math.sqrt(R0 * E0 / gamma_e)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -89,8 +93,9 @@ def klingel_s1002():
     if run.status != "completed":
         raise RuntimeError(f"run {run.status}")
     lam = float(_wavelengths(run, SPEED)[0])
-    return compare(lam, lam_ref, unit="m", rel=0.05, source="Klingel 2π·√(r0·e0/γe(A)), γe by EN 15302",
-                   detail=f"γe(2 mm) = {gamma_e:.3f}")
+    return compare(lam, lam_ref, unit="m", rel=0.05,
+                   source="Klingel 2π·√(r0·e0/γe(A)), γe by EN 15302 of the elastic creep-weighted Δr",
+                   detail=f"γe(2 mm) = {gamma_e:.3f} (rigid single point: {gamma_rigid:.3f})")
 
 
 def _nadal(beta: float, mu: float) -> float:

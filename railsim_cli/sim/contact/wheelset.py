@@ -158,6 +158,31 @@ class WheelsetOnTrack:
         al, ar, left, right = state(roll)
         return {"roll": roll, "approach": {"L": al, "R": ar}, "L": left, "R": right}
 
+    def elastic_delta_r(self, y: float, wheel_load: float) -> float:
+        """Rolling-radius difference ``r_L − r_R`` [m] of the elastic contact at ``y`` [m].
+
+        Each wheel's radius is the mean of its loaded points' radii weighted by their
+        longitudinal creep coefficients ``G·a·b·C11`` (Kalker): a freely rolling wheel's
+        longitudinal creep forces add up to zero, so it rolls on that mean.  With one loaded
+        point per wheel this is the rigid ``delta_r`` of that point.
+        """
+        res = self.elastic(y, wheel_load)
+        q_l, r_l, q_r, r_r = self.wheel_coordinates(y, res["roll"])
+        radius = []
+        for side, table, q, roll in (("L", self.left, q_l, r_l), ("R", self.right, q_r, r_r)):
+            points = res[side][0]
+            w = wr = 0.0
+            for zone in range(ct.N_ZONES):
+                p = points[zone]
+                if p[ck.P_N] > 0.0:
+                    cell = table.point(zone, q, roll)
+                    c11 = cell[ct.F_C11] if cell is not None else 1.0
+                    k = p[ck.P_A] * p[ck.P_B] * c11
+                    w += k
+                    wr += k * p[ck.P_RADIUS]
+            radius.append(wr / w)
+        return radius[0] - radius[1]
+
     # ----------------------------------------------------------------- sweeps
     def sweep(self, y_values, mode: str = "elastic", wheel_load: float = 50e3) -> list[dict]:
         """Rows of the ``profiles contact`` CSV (CONVENTIONS.md) for each displacement."""
