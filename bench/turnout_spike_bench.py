@@ -51,7 +51,7 @@ from railsim_cli.paths import configs_dir  # noqa: E402
 from railsim_cli.sim.core import vehicle_layout as L  # noqa: E402
 from railsim_cli.sim.core.contact_kernel import (P_ANGLE, P_LABEL, P_N, P_PEN, P_Y_RAIL, P_Y_WHEEL, R_Q,  # noqa: E402
                                                  new_outputs, wheel_contact)
-from railsim_cli.sim.core.contact_table import F_VALID  # noqa: E402
+from railsim_cli.sim.core.contact_table import F_VALID, N_TREAD_ZONES, N_ZONES  # noqa: E402
 from railsim_cli.sim.core.integrator_rk4 import run_rk4  # noqa: E402
 from railsim_cli.sim.core.track_switch_contact import panel_local_table, panel_section  # noqa: E402
 from railsim_cli.sim.core.vehicle_rhs import track_row  # noqa: E402
@@ -135,8 +135,9 @@ def wheel_detail(x: np.ndarray, t: float, model, tr, wheel: int):
         fq = (q - grid[0]) / grid[1]
         fr = (roll - grid[3]) / grid[4]
         iq, ir = int(fq), int(fr)
-        # validity of the 4 corners, flange zone, sections i and i+1
-        corners = [[int(tab[2 * (i_sec + 1 + j) + 1, ir + a, iq + cc, F_VALID]) for a in (0, 1) for cc in (0, 1)]
+        # validity of the 4 corners, flange-root zone, sections i and i+1
+        corners = [[int(tab[N_ZONES * (i_sec + 1 + j) + N_TREAD_ZONES, ir + a, iq + cc, F_VALID])
+                    for a in (0, 1) for cc in (0, 1)]
                    for j in (0, 1)]
         tq, tr_ = fq - iq, fr - ir
     else:
@@ -219,24 +220,24 @@ def detail(args, model, tr, out, x, fs, iw, it, q0) -> None:
     t = first * model.time_step
     print(f"\nwheel {WHEELS[iw]}, steps {first}..{it + args.after} (Q0 {q0[iw] / 1e3:.1f} kN); zone T = tread, "
           "F = flange: N [kN] angle [deg] y_wheel/y_rail [mm] pen [um] label; "
-          "corners = flange-zone validity of the cell corners (sec i | sec i+1)")
+          "corners = flange-root-zone validity of the cell corners (sec i | sec i+1)")
     print("| step | t [s] | s [m] | q [mm] | cell tq,tr | sec, w | Q [kN] | T: N, angle, y_w, y_r, pen, label | "
           "F: N, angle, y_w, y_r, pen, label | corners | rail y, z [um] |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for step in range(first, it + args.after + 1):
         dd = wheel_detail(x, t, model, tr, iw)
         zones = []
-        for z in range(2):
+        for z in range(N_ZONES):
             pt = dd["pts"][z]
             if pt[P_N] > 0:
-                zones.append(f"{pt[P_N] / 1e3:.1f}, {math.degrees(pt[P_ANGLE]):.1f}, {pt[P_Y_WHEEL] * 1e3:.2f}/"
+                zones.append(f"z{z} {pt[P_N] / 1e3:.1f}, {math.degrees(pt[P_ANGLE]):.1f}, {pt[P_Y_WHEEL] * 1e3:.2f}/"
                              f"{pt[P_Y_RAIL] * 1e3:.2f}, {pt[P_PEN] * 1e6:.1f}, {LABEL.get(pt[P_LABEL], pt[P_LABEL])}")
             else:
                 zones.append("-")
         corners = dd["corners_flange"]
         cs = "" if corners is None else f"{''.join(map(str, corners[0]))} / {''.join(map(str, corners[1]))}"
         print(f"| {step} | {t:.4f} | {dd['s']:.3f} | {dd['q_mm']:.3f} | {dd['cell_q']:.2f},{dd['cell_roll']:.2f} | "
-              f"{dd['sec']}, {dd['w_sec']:.2f} | {dd['Q'] / 1e3:.1f} | {zones[0]} | {zones[1]} | {cs} | "
+              f"{dd['sec']}, {dd['w_sec']:.2f} | {dd['Q'] / 1e3:.1f} | {'; '.join(zones[:N_TREAD_ZONES])} | {'; '.join(zones[N_TREAD_ZONES:])} | {cs} | "
               f"{dd['rail_y_um']:.0f}, {dd['rail_z_um']:.0f} |", flush=True)
         integrate(model, x, fs, tr, t, 1, out_every=1)
         t = (step + 1) * model.time_step
