@@ -125,7 +125,7 @@ def wheel_detail(x: np.ndarray, t: float, model, tr, wheel: int):
     i_sec, w_sec = panel_section(grid, k, row[L.T_S])
     corners = None
     if i_sec >= 0:
-        loc = np.zeros((2, 2, 2, tab.shape[-1]))
+        loc = np.zeros((N_ZONES, 2, 2, tab.shape[-1]))
         loc_grid = np.zeros(6)
         q_loc = panel_local_table(tab, grid, i_sec, w_sec, q, roll, loc, loc_grid)
         wheel_contact(loc, loc_grid, side, q_loc, roll, approach, psi, v, dvx, yd - vy_rail,

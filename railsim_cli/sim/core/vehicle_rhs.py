@@ -525,7 +525,7 @@ def rhs(t: float, x: np.ndarray, p: np.ndarray, fs: np.ndarray, track: np.ndarra
 
     ``tab``, ``grid``, ``rig``: the contact table of the wheel–rail pair (profile contact; a dummy
     for the conical one), see :func:`wheelset_rail_forces`.
-    ``rows`` (7 x T_NCOL), ``qf`` (N_DOF), ``ca``/``cb`` (10), ``ua``/``ub`` (6), ``pts`` (2 x N_POINT),
+    ``rows`` (7 x T_NCOL), ``qf`` (N_DOF), ``ca``/``cb`` (10), ``ua``/``ub`` (6), ``pts`` (N_ZONES x N_POINT),
     ``tmp`` (>= 16), ``cs`` (``CS_SIZE``: the wheelset state, its generalised forces, the panel
     cell's grid and a table cell, in disjoint slices ``CS_*``), ``loc`` (2 x 2 x 2 x N_FIELDS, the
     blended panel cell) are caller-provided scratch arrays (no allocation inside the kernel;
