@@ -33,7 +33,8 @@ from railsim_cli.sim.core import contact_kernel as ck
 from railsim_cli.sim.core import contact_table as ct
 from railsim_cli.sim.profiles.profile import LABELS
 
-ZONES = ("tread", "flange")
+#: CSV name of each table zone (contact_table.N_ZONES: outer/inner tread, flange root/flank)
+ZONES = ("tread",) * ct.N_TREAD_ZONES + ("flange",) * (ct.N_ZONES - ct.N_TREAD_ZONES)
 
 
 @dataclass
@@ -120,9 +121,9 @@ class WheelsetOnTrack:
                 )
             return result[ck.R_Q] - wheel_load
 
-        # lowest gap of the two zones: first touch
+        # lowest gap of the zones: first touch
         first = math.inf
-        for zone in range(2):
+        for zone in range(ct.N_ZONES):
             cell = table.point(zone, q, roll)
             if cell is not None:
                 first = min(first, cell[ct.F_GAP])
@@ -157,6 +158,31 @@ class WheelsetOnTrack:
         al, ar, left, right = state(roll)
         return {"roll": roll, "approach": {"L": al, "R": ar}, "L": left, "R": right}
 
+    def elastic_delta_r(self, y: float, wheel_load: float) -> float:
+        """Rolling-radius difference ``r_L − r_R`` [m] of the elastic contact at ``y`` [m].
+
+        Each wheel's radius is the mean of its loaded points' radii weighted by their
+        longitudinal creep coefficients ``G·a·b·C11`` (Kalker): a freely rolling wheel's
+        longitudinal creep forces add up to zero, so it rolls on that mean.  With one loaded
+        point per wheel this is the rigid ``delta_r`` of that point.
+        """
+        res = self.elastic(y, wheel_load)
+        q_l, r_l, q_r, r_r = self.wheel_coordinates(y, res["roll"])
+        radius = []
+        for side, table, q, roll in (("L", self.left, q_l, r_l), ("R", self.right, q_r, r_r)):
+            points = res[side][0]
+            w = wr = 0.0
+            for zone in range(ct.N_ZONES):
+                p = points[zone]
+                if p[ck.P_N] > 0.0:
+                    cell = table.point(zone, q, roll)
+                    c11 = cell[ct.F_C11] if cell is not None else 1.0
+                    k = p[ck.P_A] * p[ck.P_B] * c11
+                    w += k
+                    wr += k * p[ck.P_RADIUS]
+            radius.append(wr / w)
+        return radius[0] - radius[1]
+
     # ----------------------------------------------------------------- sweeps
     def sweep(self, y_values, mode: str = "elastic", wheel_load: float = 50e3) -> list[dict]:
         """Rows of the ``profiles contact`` CSV (CONVENTIONS.md) for each displacement."""
@@ -174,7 +200,7 @@ class WheelsetOnTrack:
                 res = self.elastic(y, wheel_load)
                 for side in ("L", "R"):
                     points, _ = res[side]
-                    for zone in range(2):
+                    for zone in range(ct.N_ZONES):
                         p = points[zone]
                         if p[ck.P_ACTIVE] < 0.5:
                             continue
