@@ -100,3 +100,27 @@ def test_bad_delta_r_input(tmp_path):
     p.write_text("lateral,dr\n0,0\n")
     with pytest.raises(InputError, match="delta_r"):
         read_delta_r_csv(p)
+
+
+def test_s1002_60e1_elastic_conicity_against_mbench(s1002_60e1):
+    """Model 0.3's four-zone elastic contact at the benchmark's 10 kN per wheel against CONTACT's A-2.2 solution.
+
+    Each wheel rolls on the creep-weighted mean radius of its loaded points
+    (``WheelsetOnTrack.elastic_delta_r``); near the centre both tread zones carry load, as the benchmark's
+    10 kN patch spreads across the tread.  Measured (γe by EN 15302, benchmark / rigid point / elastic):
+    0.5 mm 0.397 / 0.598 / 0.295; 1 mm 0.322 / 0.368 / 0.277; 1.5 mm 0.262 / 0.276 / 0.259; 2 mm
+    0.223 / 0.229 / 0.223; 3 mm 0.181 / 0.184 / 0.182.  From 1.5 mm up the elastic γe is within 2 % of
+    the benchmark (the rigid one within 6 %); at 0.5 mm its error is smaller than the rigid point's (−26 %
+    against +51 %); at 1 mm the two errors are equal and opposite (−14 % / +14 %), so the test asks for no
+    worse there."""
+    y = np.arange(-0.006, 0.0060001, 0.0001)
+    dr_el = np.array([s1002_60e1.elastic_delta_r(float(v), 10e3) for v in y])
+    dr_rigid = s1002_60e1.delta_r(y)
+    y_ref, dr_ref = _mbench_delta_r()
+    amps = [0.0005, 0.001, 0.0015, 0.002, 0.003, 0.004]
+    ref = equivalent_conicity(y_ref, dr_ref, amps)
+    el = equivalent_conicity(y, dr_el, amps)
+    rigid = equivalent_conicity(y, dr_rigid, amps)
+    assert np.allclose(el[2:], ref[2:], rtol=0.02)
+    assert abs(el[0] - ref[0]) < abs(rigid[0] - ref[0])
+    assert abs(el[1] - ref[1]) <= abs(rigid[1] - ref[1]) + 0.005
