@@ -218,7 +218,7 @@ def _linear(scen: dict, settings: dict, scenario_file: str, out_dir: Path, plot:
             f"{k} " + ", ".join(f"{a:.0f}-{b:.0f}" for a, b in v) + " m/s" for k, v in fams.items()))
     cont = info.get("contact")
     gam = info.get("centred_conicity", info.get("conicity"))
-    typer.echo(f"  {cont} contact, conicity {gam:.3f}{' (tables linearised at y -> 0)' if cont == 'profile' else ''}; "
+    typer.echo(f"  {cont} contact, conicity {gam:.3f}{' (of the first loaded tread point, tables linearised at y -> 0; with both tread zones loaded at the centre it is not the effective conicity)' if cont == 'profile' else ''}; "
                f"friction {info['friction_laws']} (frozen: stuck Coulomb, viscous exact); "
                f"{res['jacobians']} Jacobians in {res['wall_time']:.1f} s; step check: eigenvalues change "
                f"{check['eigenvalue_change']:.1e} relative")

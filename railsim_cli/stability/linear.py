@@ -435,7 +435,13 @@ def refine_equilibrium(system: LinearSystem, iterations: int = 4) -> float:
 
 def centred_conicity(system: WagonLinear, wheelset: int = 1, h: float = 1e-5) -> float:
     """Linearised conicity at the centred position: (Δr(+h) − Δr(−h)) / (4h), Δr = r_L − r_R of the
-    tread points of ``wheelset`` (1..4) when its lateral position moves by ±h [m] (other states at x0)."""
+    tread points of ``wheelset`` (1..4) when its lateral position moves by ±h [m] (other states at x0).
+
+    The wheel's radius output is that of its first loaded point (the outer tread zone).  With the
+    four-zone contact of model 0.3 both tread zones carry load at the centre of S1002/60E1, and the
+    wheelset rolls on their creep-weighted mean radius (``WheelsetOnTrack.elastic_delta_r``), so this
+    value is then the outer tread point's, not the wheelset's effective conicity (the critical
+    mode's wavelength tells the effective one)."""
     from railsim_cli.sim.core import vehicle_layout as L
     from railsim_cli.sim.core.integrator_rk4 import eval_rhs
 
