@@ -486,8 +486,7 @@ def single_wheelset_system(*, speed: float, lateral_stiffness: float = 0.0, yaw_
     from railsim_cli.sim.core import vehicle_layout as L
     from railsim_cli.sim.core import vehicle_wheelset as K
     from railsim_cli.sim.core import wr_conical as W
-    from railsim_cli.sim.core.contact_kernel import N_POINT, R_Q
-    from railsim_cli.sim.core.contact_table import N_FIELDS, N_ZONES
+    from railsim_cli.sim.core.contact_kernel import R_Q
     from railsim_cli.sim.vehicle.single_wheelset import SPIN_MODES, _equilibrium, build_params
 
     p, tab, grid, rig, _pair = build_params(speed=speed, **params)
@@ -501,14 +500,7 @@ def single_wheelset_system(*, speed: float, lateral_stiffness: float = 0.0, yaw_
     wp[K.WP_SPIN_MODE] = SPIN_MODES[spin]
     row = np.zeros(L.T_NCOL)
     x0, rec = _equilibrium(np.zeros(K.N_X), p, wp, tab, grid, rig, row)
-    recs = np.zeros((2, L.NOUT))
-    pts = np.zeros((N_ZONES, N_POINT))
-    tmp = np.zeros(8)
-    st = np.zeros(8)
-    gen = np.zeros(5)
-    loc = np.zeros((N_ZONES, 2, 2, N_FIELDS))
-    loc_grid = np.zeros(6)
-    cell = np.zeros(N_FIELDS)
+    recs, pts, tmp, st, gen, loc, loc_grid, cell = K.wheelset_scratch()
 
     def fun(x: np.ndarray) -> np.ndarray:
         xdot = np.zeros(K.N_X)

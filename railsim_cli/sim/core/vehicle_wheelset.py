@@ -128,6 +128,14 @@ def wheelset_rhs(t, x, p, wp, tab, grid, rig, row, xdot, recs, pts, tmp, st, gen
 
 
 @njit(cache=True)
+def wheelset_scratch():
+    """Scratch arrays of :func:`wheelset_rhs`: ``(recs, pts, tmp, st, gen, loc, loc_grid, cell)``
+    (per-wheel records, one contact point per table zone, the kernel's work buffers)."""
+    return (np.zeros((2, NOUT)), np.zeros((N_ZONES, N_POINT)), np.zeros(8), np.zeros(8), np.zeros(5),
+            np.zeros((N_ZONES, 2, 2, N_FIELDS)), np.zeros(6), np.zeros(N_FIELDS))
+
+
+@njit(cache=True)
 def run_wheelset(x, p, wp, tab, grid, rig, row, dt, n_steps, out_every, out):
     """Integrate ``n_steps`` RK4 steps of the single wheelset from t = 0; ``x`` updated in place.
 
@@ -139,15 +147,8 @@ def run_wheelset(x, p, wp, tab, grid, rig, row, dt, n_steps, out_every, out):
     k3 = np.zeros(N_X)
     k4 = np.zeros(N_X)
     xs = np.zeros(N_X)
-    recs = np.zeros((2, NOUT))
+    recs, pts, tmp, st, gen, loc, loc_grid, cell = wheelset_scratch()
     recs2 = np.zeros((2, NOUT))
-    pts = np.zeros((N_ZONES, N_POINT))
-    tmp = np.zeros(8)
-    st = np.zeros(8)
-    gen = np.zeros(5)
-    loc = np.zeros((N_ZONES, 2, 2, N_FIELDS))
-    loc_grid = np.zeros(6)
-    cell = np.zeros(N_FIELDS)
     n_rows = 0
     t = 0.0
     _ = T_NCOL

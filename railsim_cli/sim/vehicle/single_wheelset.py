@@ -15,10 +15,9 @@ from scipy.optimize import fsolve
 
 from railsim_cli.sim.core import vehicle_layout as L
 from railsim_cli.sim.core import wr_conical as W
-from railsim_cli.sim.core.contact_kernel import N_POINT, R_Q
+from railsim_cli.sim.core.contact_kernel import R_Q
 from railsim_cli.sim.core import vehicle_wheelset as K
 from railsim_cli.sim.vehicle.contact_params import contact_vector, profile_contact_options
-from railsim_cli.sim.core.contact_table import N_FIELDS, N_TREAD_ZONES, N_ZONES
 from railsim_cli.sim.vehicle.wheel_rail import contact_pair, dummy_pair_arrays, set_profile_params
 
 SPIN_MODES = {"rolling": 0, "solid": 1, "independent": 2}
@@ -72,14 +71,7 @@ def _equilibrium(x: np.ndarray, p, wp, tab, grid, rig, row) -> np.ndarray:
     ps[L.P_PC_DAMP] = 0.0
     ps[L.P_CP + W.CP_CN] = 0.0
     xdot = np.zeros(K.N_X)
-    recs = np.zeros((2, L.NOUT))
-    pts = np.zeros((N_ZONES, N_POINT))
-    tmp = np.zeros(8)
-    st = np.zeros(8)
-    gen = np.zeros(5)
-    loc = np.zeros((N_ZONES, 2, 2, N_FIELDS))
-    loc_grid = np.zeros(6)
-    cell = np.zeros(N_FIELDS)
+    recs, pts, tmp, st, gen, loc, loc_grid, cell = K.wheelset_scratch()
     wq = wp.copy()
     wq[K.WP_F0] = 0.0
     wq[K.WP_FRATE] = 0.0
