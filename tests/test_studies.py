@@ -42,7 +42,7 @@ def studies():
 
 def test_every_shipped_study_is_listed():
     """CONVENTIONS.md names these files, plus issue 11's stability studies; nothing shipped is left out."""
-    assert len(STABILITY) == 9
+    assert len(STABILITY) == 11
     assert sorted(p.stem for p in STUDIES.glob("*.yaml")) == sorted(SHIPPED + STABILITY)
 
 

@@ -105,6 +105,9 @@ P_TM_SUPPORT = _alloc("track_support", 6)  # k_z, c_z, k_y, c_y, m_z, m_y per ra
 #: angle-of-attack sign on straight track: +1 when the route's outer rail is the left one (its
 #: first curve turns right, or it has none), -1 when it is the right one (first curve to the left)
 P_AOA_STRAIGHT = _alloc("aoa_straight_sign")
+#: friction coefficient of each side bearer (bogie 1 = leading left, right; bogie 2 left, right):
+#: the group's μ unless one has failed (seed 000 table 10: worn/oiled μ 0.01 or seized μ 0.7)
+P_SB_MU = _alloc("sb_mu", 4)
 P_SIZE = sum(n for _, n in _names)
 P_NAMES = list(_names)
 CONTACT_CONICAL = 0.0

@@ -88,6 +88,7 @@ from railsim_cli.sim.core.vehicle_layout import (
     P_R0,
     P_S0,
     P_SB_METAL,
+    P_SB_MU,
     P_SB_P0,
     P_SB_Y,
     P_SEMI_WHEELBASE,
@@ -680,7 +681,7 @@ def rhs(t: float, x: np.ndarray, p: np.ndarray, fs: np.ndarray, track: np.ndarra
             if fz < 0.0:
                 fz = 0.0
             wk[W_SB_FZ + m] = fz
-            fmax = p[gs + GP_MU] * fz
+            fmax = p[P_SB_MU + m] * fz
             j = F_SB + 2 * m
             friction_2d(p, gs, fmax, dx, dy, ua[3] - ub[3], ua[4] - ub[4], fs[FS_ACC + j], fs[FS_ACC + j + 1],
                         fs, FS_ANCHOR + j, tmp)

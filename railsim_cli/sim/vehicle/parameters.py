@@ -103,6 +103,8 @@ SCHEMA: dict[str, tuple[str, float | None, float | None]] = {
     "secondary.side_bearer_metal_travel": ("length", 0.0, 0.1),
     "secondary.side_bearer_metal_stiffness": ("stiffness", 0.0, 1.0e11),
     "secondary.side_bearer_friction_coefficient": ("dimensionless", 0.0, 2.0),
+    "secondary.failed_side_bearer": ("name", None, None),
+    "secondary.failed_side_bearer_friction_coefficient": ("dimensionless", 0.0, 2.0),
     "secondary.side_bearer_friction.law": ("name", None, None),
     "secondary.side_bearer_friction.series_stiffness": ("stiffness", 1.0, 1.0e11),
     "secondary.side_bearer_friction.chi": ("damping", 0.0, 1.0e10),
@@ -123,6 +125,7 @@ CHOICES = {
     "secondary.pivot_friction.law": tuple(fr.LAW_NAMES),
     "secondary.side_bearer_friction.law": tuple(fr.LAW_NAMES),
     "tweak.state": ("none", "tweaked"),
+    "secondary.failed_side_bearer": ("none", "leading_left", "leading_right", "trailing_left", "trailing_right"),
 }
 #: keys a parameter file may omit (value used when absent)
 DEFAULTS: dict[str, Any] = {
@@ -155,6 +158,10 @@ DEFAULTS: dict[str, Any] = {
     "secondary.pivot_friction.ac": 0.005,
     "secondary.pivot_friction.damping_yaw": 0.0,
     "secondary.yaw_stiffness": 0.0,
+    # seed 000 table 10: one of the four side bearers failed, with a friction coefficient of its own
+    # (leading_left = bogie 1, the leading one, left side); none = all four at side_bearer_friction_coefficient
+    "secondary.failed_side_bearer": "none",
+    "secondary.failed_side_bearer_friction_coefficient": 0.0,
     "secondary.side_bearer_friction.law": "coulomb",
     "secondary.side_bearer_friction.chi": 3.5e6,
     "secondary.side_bearer_friction.static_coefficient": None,
@@ -446,6 +453,10 @@ def assemble(values: dict[str, Any], p: np.ndarray | None = None) -> VehicleMode
     _group(p, L.P_GP_SB, v[sf + "law"], v["secondary.side_bearer_friction_coefficient"], v[sf + "static_coefficient"],
            (k_sbf, k_sbf, k_sbf), v[sf + "chi"], v[sf + "vk"], v[sf + "vm"], v[sf + "vd"], v[sf + "ac"],
            (v[sf + "damping_longitudinal"], v[sf + "damping_lateral"], 0.0), v["secondary.side_bearer_play"])
+    failed = v["secondary.failed_side_bearer"]
+    for m, label in enumerate(("leading_left", "leading_right", "trailing_left", "trailing_right")):
+        p[L.P_SB_MU + m] = (v["secondary.failed_side_bearer_friction_coefficient"] if failed == label
+                            else v["secondary.side_bearer_friction_coefficient"])
 
     derived = {
         "body_mass": m_c,

@@ -48,6 +48,7 @@ def _static_params(p: np.ndarray, gravity_scale: float = 1.0, rolling: bool = Tr
     for base in (L.P_GP_LEN, L.P_GP_SB, L.P_GP_PIV):
         ps[base + fr.GP_LAW] = fr.LAW_COULOMB
         ps[base + fr.GP_MU] = 0.0
+    ps[L.P_SB_MU:L.P_SB_MU + 4] = 0.0
     return ps
 
 
