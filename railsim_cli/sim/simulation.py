@@ -39,6 +39,21 @@ def _state_name(i: int) -> str:
     return f"{body}.{what}" + (" velocity" if i >= L.N_DOF else "")
 
 
+def run_arrays(model, x: np.ndarray, track_run=None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The contact arrays ``(tab, grid, rig)`` and the full state of a run: the track run's switch-panel
+    tables and its moving track masses appended to ``x`` when there is one, else the model's plain table
+    (a placeholder table for the conical contact, never read).  Returns ``(x, tab, grid, rig)``."""
+    tab, grid, rig = model.tab, model.grid, model.rig
+    if track_run is not None:
+        tab, grid, rig = track_run.tab, track_run.grid, track_run.rig
+        x = track_run.extend_state(x, model.p)
+    if tab is None:
+        from railsim_cli.sim.vehicle.wheel_rail import dummy_pair_arrays
+
+        tab, grid, rig = dummy_pair_arrays()
+    return x, tab, grid, rig
+
+
 def simulate_model(model, x: np.ndarray, fs: np.ndarray, track_run=None) -> dict[str, Any]:
     """Run the integrator on an assembled model; returns arrays and status (no files).
 
@@ -53,14 +68,7 @@ def simulate_model(model, x: np.ndarray, fs: np.ndarray, track_run=None) -> dict
     out = np.zeros((n_rows, L.N_OUT))
     energy = np.zeros(L.E_SIZE)
     t0 = time.perf_counter()
-    tab, grid, rig = model.tab, model.grid, model.rig
-    if track_run is not None:
-        tab, grid, rig = track_run.tab, track_run.grid, track_run.rig
-        x = track_run.extend_state(x, model.p)
-    if tab is None:
-        from railsim_cli.sim.vehicle.wheel_rail import dummy_pair_arrays
-
-        tab, grid, rig = dummy_pair_arrays()
+    x, tab, grid, rig = run_arrays(model, x, track_run)
     status, steps, rows, info = run_rk4(x, model.p, fs, model.track, model.track_s0, model.track_ds, tab, grid, rig,
                                         0.0,
                                         model.time_step, n_steps, model.out_every, out, energy)

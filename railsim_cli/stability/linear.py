@@ -323,7 +323,7 @@ def wagon_system(scenario: dict, speed: float | None = None, file: str | None = 
     from railsim_cli.sim.core import vehicle_layout as L
     from railsim_cli.sim.core.integrator_rk4 import eval_rhs
     from railsim_cli.sim.vehicle.model import build_model, initial_state
-    from railsim_cli.sim.vehicle.wheel_rail import dummy_pair_arrays
+    from railsim_cli.sim.simulation import run_arrays
     from railsim_cli.stability.transient import track_run
     from railsim_cli.units import parse_quantity
 
@@ -334,12 +334,7 @@ def wagon_system(scenario: dict, speed: float | None = None, file: str | None = 
         raise RailsimError("static equilibrium not found: no linearisation")
     x, fs = initial_state(model, scen)
     tr = track_run(model, scen)
-    tab, grid, rig = model.tab, model.grid, model.rig
-    if tr is not None:
-        tab, grid, rig = tr.tab, tr.grid, tr.rig
-        x = tr.extend_state(x, model.p)
-    if tab is None:
-        tab, grid, rig = dummy_pair_arrays()
+    x, tab, grid, rig = run_arrays(model, x, tr)
     p = model.p
     p[L.P_EXC_F] = 0.0
     track = model.track
